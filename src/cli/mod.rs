@@ -1,0 +1,29 @@
+//! The `arcc` command line. Each command lives in its own file; calculators print text by
+//! default and one JSON object with `--json`.
+
+use clap::{Parser, Subcommand};
+
+mod package;
+
+/// arcc-cosim: ARCC spaceplane ascent as FMI 2.0 co-simulation units.
+#[derive(Debug, Parser)]
+#[command(name = "arcc", version, about)]
+pub struct Cli {
+    /// The command to run.
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+/// The commands of `arcc`.
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Build the FMU crates in release and write target/fmu/<id>.fmu.
+    Package(package::Args),
+}
+
+/// Runs one parsed command line.
+pub fn run(cli: Cli) -> anyhow::Result<()> {
+    match cli.command {
+        Command::Package(a) => package::run(a),
+    }
+}

@@ -1,0 +1,34 @@
+//! `arcc package`: build the FMU crates and zip them into `.fmu` files.
+
+use crate::packaging;
+use std::path::PathBuf;
+
+/// Arguments of `arcc package`.
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    /// FMU identifiers to package (default: all under fmus/).
+    pub ids: Vec<String>,
+    /// The workspace root.
+    #[arg(long, default_value = ".")]
+    pub root: PathBuf,
+    /// Skip `cargo build --release` and package the libraries already built.
+    #[arg(long)]
+    pub no_build: bool,
+}
+
+/// Runs `arcc package`.
+pub fn run(a: Args) -> anyhow::Result<()> {
+    let ids = if a.ids.is_empty() {
+        packaging::fmu_ids(&a.root)?
+    } else {
+        a.ids
+    };
+    if !a.no_build {
+        packaging::cargo_build_release(&a.root, &ids)?;
+    }
+    for id in &ids {
+        let path = packaging::package(&a.root, id)?;
+        println!("wrote {}", path.display());
+    }
+    Ok(())
+}

@@ -1,0 +1,446 @@
+//! The FMI 2.0 co-simulation functions, generic over [`Model`], and the macro that exports
+//! them with their C names from an FMU crate.
+//!
+//! Every function checks its pointers, checks the call sequence against the table in
+//! [`super::state_machine`], runs the body inside [`guarded`] (a panic becomes fmi2Fatal) and
+//! logs every non-OK status through the host's logger.
+#![allow(clippy::missing_safety_doc, non_snake_case)]
+
+use super::ffi::*;
+use super::guard::guarded;
+use super::instance::{Core, Failure, Instance};
+use super::logger::Logger;
+use super::model::Model;
+use super::state_machine::{Call, State};
+use super::variables::VarType;
+use std::ffi::{c_char, CStr};
+
+unsafe fn c_str<'a>(p: fmi2String) -> Option<&'a str> {
+    if p.is_null() {
+        None
+    } else {
+        CStr::from_ptr(p).to_str().ok()
+    }
+}
+
+unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
+    if n == 0 {
+        Some(&[])
+    } else if p.is_null() {
+        None
+    } else {
+        Some(std::slice::from_raw_parts(p, n))
+    }
+}
+
+/// Runs `body` on the instance behind `c` with every check and containment in place.
+unsafe fn with<M: Model>(
+    c: fmi2Component,
+    call: Call,
+    body: impl FnOnce(&mut Instance<M>) -> Result<fmi2Status, Failure>,
+) -> fmi2Status {
+    if c.is_null() {
+        return fmi2Error;
+    }
+    let inst = c as *mut Instance<M>;
+    if (*inst).state == State::Fatal {
+        (*inst)
+            .logger
+            .log(fmi2Error, &format!("{} called after fmi2Fatal", call.name()));
+        return fmi2Error;
+    }
+    if let Err((s, m)) = (*inst).check(call) {
+        (*inst).logger.log(s, &m);
+        (*inst).state = State::Error;
+        return s;
+    }
+    match guarded(|| body(&mut *inst)) {
+        Ok(Ok(s)) => s,
+        Ok(Err((s, m))) => {
+            (*inst).logger.log(s, &m);
+            if s == fmi2Error {
+                (*inst).state = State::Error;
+            }
+            s
+        }
+        Err(panic) => {
+            (*inst).logger.log(
+                fmi2Fatal,
+                &format!("internal error in {}: {panic}", call.name()),
+            );
+            (*inst).state = State::Fatal;
+            fmi2Fatal
+        }
+    }
+}
+
+fn bad_args(what: &str) -> Failure {
+    (fmi2Error, format!("invalid arguments: {what} is NULL"))
+}
+
+/// fmi2Instantiate.
+pub unsafe fn instantiate<M: Model>(
+    instance_name: fmi2String,
+    fmu_type: fmi2Type,
+    guid: fmi2String,
+    _resource_location: fmi2String,
+    functions: *const fmi2CallbackFunctions,
+    _visible: fmi2Boolean,
+    logging_on: fmi2Boolean,
+) -> fmi2Component {
+    if functions.is_null() {
+        return std::ptr::null_mut();
+    }
+    let callbacks = *functions;
+    let name = c_str(instance_name).unwrap_or("").to_string();
+    let logger = Logger::new(callbacks, &name, logging_on != fmi2False);
+    let made = guarded(|| {
+        if name.is_empty() {
+            return Err("fmi2Instantiate: instanceName is NULL or empty".to_string());
+        }
+        if fmu_type != fmi2CoSimulation {
+            return Err(format!(
+                "fmi2Instantiate: {} supports only fmi2CoSimulation (got fmuType {fmu_type})",
+                M::MODEL_IDENTIFIER
+            ));
+        }
+        match c_str(guid) {
+            Some(g) if g == M::GUID => {}
+            g => {
+                return Err(format!(
+                    "fmi2Instantiate: GUID mismatch: expected {}, got {}",
+                    M::GUID,
+                    g.unwrap_or("NULL")
+                ))
+            }
+        }
+        Ok(Box::new(Instance::<M>::new(logger.clone())))
+    });
+    match made {
+        Ok(Ok(inst)) => {
+            inst.logger.log(fmi2OK, "instantiated");
+            Box::into_raw(inst) as fmi2Component
+        }
+        Ok(Err(m)) => {
+            logger.log(fmi2Error, &m);
+            std::ptr::null_mut()
+        }
+        Err(panic) => {
+            logger.log(fmi2Fatal, &format!("internal error in fmi2Instantiate: {panic}"));
+            std::ptr::null_mut()
+        }
+    }
+}
+
+/// fmi2FreeInstance. Also releases an instance left in the Fatal state.
+pub unsafe fn free_instance<M: Model>(c: fmi2Component) {
+    if c.is_null() {
+        return;
+    }
+    let _ = guarded(|| drop(Box::from_raw(c as *mut Instance<M>)));
+}
+
+/// fmi2SetDebugLogging.
+pub unsafe fn set_debug_logging<M: Model>(
+    c: fmi2Component,
+    on: fmi2Boolean,
+    n: usize,
+    categories: *const fmi2String,
+) -> fmi2Status {
+    with::<M>(c, Call::SetDebugLogging, |i| {
+        let cats = slice(categories, n).ok_or_else(|| bad_args("categories"))?;
+        let names: Vec<String> = cats
+            .iter()
+            .map(|&p| c_str(p).unwrap_or("").to_string())
+            .collect();
+        i.set_debug_logging(on != fmi2False, &names).map(|_| fmi2OK)
+    })
+}
+
+/// fmi2SetupExperiment.
+pub unsafe fn setup_experiment<M: Model>(
+    c: fmi2Component,
+    _tolerance_defined: fmi2Boolean,
+    _tolerance: fmi2Real,
+    start_time: fmi2Real,
+    _stop_time_defined: fmi2Boolean,
+    _stop_time: fmi2Real,
+) -> fmi2Status {
+    with::<M>(c, Call::SetupExperiment, |i| {
+        i.setup_experiment(start_time).map(|_| fmi2OK)
+    })
+}
+
+/// fmi2EnterInitializationMode.
+pub unsafe fn enter_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Status {
+    with::<M>(c, Call::EnterInitializationMode, |i| {
+        i.enter_initialization().map(|_| fmi2OK)
+    })
+}
+
+/// fmi2ExitInitializationMode.
+pub unsafe fn exit_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Status {
+    with::<M>(c, Call::ExitInitializationMode, |i| {
+        i.exit_initialization()?;
+        i.logger.log(fmi2OK, "initialized");
+        Ok(fmi2OK)
+    })
+}
+
+/// fmi2Terminate.
+pub unsafe fn terminate<M: Model>(c: fmi2Component) -> fmi2Status {
+    with::<M>(c, Call::Terminate, |i| i.terminate().map(|_| fmi2OK))
+}
+
+/// fmi2Reset.
+pub unsafe fn reset<M: Model>(c: fmi2Component) -> fmi2Status {
+    with::<M>(c, Call::Reset, |i| {
+        i.reset();
+        Ok(fmi2OK)
+    })
+}
+
+/// fmi2GetReal / fmi2GetInteger / fmi2GetBoolean, by type.
+pub unsafe fn get<M: Model, T>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    out: *mut T,
+    ty: VarType,
+    convert: fn(f64) -> T,
+) -> fmi2Status {
+    with::<M>(c, Call::Get, |i| {
+        let vrs = slice(vr, n).ok_or_else(|| bad_args("vr"))?;
+        if out.is_null() && n > 0 {
+            return Err(bad_args("value"));
+        }
+        i.get(vrs, ty, |k, x| *out.add(k) = convert(x)).map(|_| fmi2OK)
+    })
+}
+
+/// fmi2SetReal / fmi2SetInteger / fmi2SetBoolean, by type.
+pub unsafe fn set<M: Model, T: Copy>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    value: *const T,
+    ty: VarType,
+    convert: fn(T) -> f64,
+) -> fmi2Status {
+    with::<M>(c, Call::Set, |i| {
+        let vrs = slice(vr, n).ok_or_else(|| bad_args("vr"))?;
+        let vals = slice(value, n).ok_or_else(|| bad_args("value"))?;
+        i.set(vrs, ty, |k| convert(vals[k])).map(|_| fmi2OK)
+    })
+}
+
+/// fmi2GetString / fmi2SetString: these FMUs have no string variables, so any value
+/// reference is unknown.
+pub unsafe fn strings<M: Model>(c: fmi2Component, call: Call, vr: *const fmi2ValueReference, n: usize) -> fmi2Status {
+    with::<M>(c, call, |_| {
+        let vrs = slice(vr, n).ok_or_else(|| bad_args("vr"))?;
+        match vrs.first() {
+            None => Ok(fmi2OK),
+            Some(v) => Err((
+                fmi2Error,
+                format!("unknown value reference {v}: {} has no String variables", M::MODEL_IDENTIFIER),
+            )),
+        }
+    })
+}
+
+/// fmi2DoStep.
+pub unsafe fn do_step<M: Model>(c: fmi2Component, t: fmi2Real, h: fmi2Real, _no_prior: fmi2Boolean) -> fmi2Status {
+    with::<M>(c, Call::DoStep, |i| i.do_step(t, h).map(|_| fmi2OK))
+}
+
+/// fmi2GetFMUstate.
+pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+    with::<M>(c, Call::FmuState, |i| {
+        if state.is_null() {
+            return Err(bad_args("FMUstate"));
+        }
+        let saved = i.save();
+        if !(*state).is_null() {
+            // The host passes a previous state back to be overwritten.
+            drop(Box::from_raw(*state as *mut Core<M>));
+        }
+        *state = Box::into_raw(saved) as fmi2FMUstate;
+        Ok(fmi2OK)
+    })
+}
+
+/// fmi2SetFMUstate.
+pub unsafe fn set_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
+    with::<M>(c, Call::FmuState, |i| {
+        if state.is_null() {
+            return Err(bad_args("FMUstate"));
+        }
+        i.restore(&*(state as *const Core<M>));
+        Ok(fmi2OK)
+    })
+}
+
+/// fmi2FreeFMUstate.
+pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+    with::<M>(c, Call::FmuState, |_| {
+        if !state.is_null() && !(*state).is_null() {
+            drop(Box::from_raw(*state as *mut Core<M>));
+            *state = std::ptr::null_mut();
+        }
+        Ok(fmi2OK)
+    })
+}
+
+/// fmi2SerializedFMUstateSize.
+pub unsafe fn serialized_size<M: Model>(c: fmi2Component, state: fmi2FMUstate, size: *mut usize) -> fmi2Status {
+    with::<M>(c, Call::FmuState, |_| {
+        if state.is_null() || size.is_null() {
+            return Err(bad_args("FMUstate or size"));
+        }
+        *size = Instance::<M>::serialize(&*(state as *const Core<M>))?.len();
+        Ok(fmi2OK)
+    })
+}
+
+/// fmi2SerializeFMUstate.
+pub unsafe fn serialize<M: Model>(c: fmi2Component, state: fmi2FMUstate, out: *mut fmi2Byte, size: usize) -> fmi2Status {
+    with::<M>(c, Call::FmuState, |_| {
+        if state.is_null() || out.is_null() {
+            return Err(bad_args("FMUstate or buffer"));
+        }
+        let bytes = Instance::<M>::serialize(&*(state as *const Core<M>))?;
+        if bytes.len() > size {
+            return Err((fmi2Error, format!("buffer of {size} bytes is smaller than the {} needed", bytes.len())));
+        }
+        std::ptr::copy_nonoverlapping(bytes.as_ptr() as *const c_char, out, bytes.len());
+        Ok(fmi2OK)
+    })
+}
+
+/// fmi2DeSerializeFMUstate.
+pub unsafe fn deserialize<M: Model>(c: fmi2Component, data: *const fmi2Byte, size: usize, state: *mut fmi2FMUstate) -> fmi2Status {
+    with::<M>(c, Call::FmuState, |_| {
+        let bytes = slice(data as *const u8, size).ok_or_else(|| bad_args("serializedState"))?;
+        if state.is_null() {
+            return Err(bad_args("FMUstate"));
+        }
+        let core = Instance::<M>::deserialize(bytes)?;
+        *state = Box::into_raw(Box::new(core)) as fmi2FMUstate;
+        Ok(fmi2OK)
+    })
+}
+
+/// A function the FMU declares it does not provide (directional and output derivatives,
+/// input derivatives).
+pub unsafe fn unsupported<M: Model>(c: fmi2Component, call: Call) -> fmi2Status {
+    with::<M>(c, call, |_| {
+        Err((fmi2Error, format!("{} is not provided by {} (see its capability flags)", call.name(), M::MODEL_IDENTIFIER)))
+    })
+}
+
+/// fmi2CancelStep: steps are synchronous, so there is never one to cancel.
+pub unsafe fn cancel_step<M: Model>(c: fmi2Component) -> fmi2Status {
+    with::<M>(c, Call::CancelStep, |_| Ok(fmi2OK))
+}
+
+/// fmi2GetStatus / fmi2Get{Real,Integer,Boolean,String}Status.
+pub unsafe fn status<M: Model, T>(c: fmi2Component, kind: fmi2StatusKind, out: *mut T, pick: fn(&Instance<M>, fmi2StatusKind) -> Option<T>) -> fmi2Status {
+    with::<M>(c, Call::GetStatus, |i| {
+        if out.is_null() {
+            return Err(bad_args("value"));
+        }
+        match pick(i, kind) {
+            Some(v) => {
+                *out = v;
+                Ok(fmi2OK)
+            }
+            None => Err((fmi2Discard, format!("status kind {kind} is not available for this call"))),
+        }
+    })
+}
+
+/// Exports every FMI 2.0 co-simulation function for the model type given, with its C name.
+/// Use it once, in the FMU crate's `lib.rs`.
+#[macro_export]
+macro_rules! export_fmi2 {
+    ($model:ty) => {
+        mod fmi2_exports {
+            #![allow(non_snake_case, clippy::missing_safety_doc)]
+            use super::*;
+            use $crate::fmi2::ffi::*;
+            use $crate::fmi2::export as x;
+            use $crate::fmi2::{Call, VarType};
+            type M = $model;
+
+            #[no_mangle]
+            pub extern "C" fn fmi2GetTypesPlatform() -> *const fmi2Char { TYPES_PLATFORM.as_ptr() }
+            #[no_mangle]
+            pub extern "C" fn fmi2GetVersion() -> *const fmi2Char { VERSION.as_ptr() }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetDebugLogging(c: fmi2Component, on: fmi2Boolean, n: usize, cats: *const fmi2String) -> fmi2Status { x::set_debug_logging::<M>(c, on, n, cats) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2Instantiate(name: fmi2String, ty: fmi2Type, guid: fmi2String, res: fmi2String, f: *const fmi2CallbackFunctions, vis: fmi2Boolean, log: fmi2Boolean) -> fmi2Component { x::instantiate::<M>(name, ty, guid, res, f, vis, log) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) { x::free_instance::<M>(c) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetupExperiment(c: fmi2Component, td: fmi2Boolean, tol: fmi2Real, t0: fmi2Real, sd: fmi2Boolean, t1: fmi2Real) -> fmi2Status { x::setup_experiment::<M>(c, td, tol, t0, sd, t1) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status { x::enter_initialization_mode::<M>(c) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status { x::exit_initialization_mode::<M>(c) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status { x::terminate::<M>(c) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status { x::reset::<M>(c) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetReal(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2Real) -> fmi2Status { x::get::<M, f64>(c, vr, n, v, VarType::Real, |x| x) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetInteger(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2Integer) -> fmi2Status { x::get::<M, fmi2Integer>(c, vr, n, v, VarType::Integer, |x| x as fmi2Integer) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2Boolean) -> fmi2Status { x::get::<M, fmi2Boolean>(c, vr, n, v, VarType::Boolean, |x| (x != 0.0) as fmi2Boolean) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetString(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, _v: *mut fmi2String) -> fmi2Status { x::strings::<M>(c, Call::Get, vr, n) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetReal(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *const fmi2Real) -> fmi2Status { x::set::<M, f64>(c, vr, n, v, VarType::Real, |x| x) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetInteger(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *const fmi2Integer) -> fmi2Status { x::set::<M, fmi2Integer>(c, vr, n, v, VarType::Integer, f64::from) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *const fmi2Boolean) -> fmi2Status { x::set::<M, fmi2Boolean>(c, vr, n, v, VarType::Boolean, |b| if b != 0 { 1.0 } else { 0.0 }) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetString(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, _v: *const fmi2String) -> fmi2Status { x::strings::<M>(c, Call::Set, vr, n) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, s: *mut fmi2FMUstate) -> fmi2Status { x::get_fmu_state::<M>(c, s) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, s: fmi2FMUstate) -> fmi2Status { x::set_fmu_state::<M>(c, s) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, s: *mut fmi2FMUstate) -> fmi2Status { x::free_fmu_state::<M>(c, s) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: fmi2Component, s: fmi2FMUstate, n: *mut usize) -> fmi2Status { x::serialized_size::<M>(c, s, n) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SerializeFMUstate(c: fmi2Component, s: fmi2FMUstate, b: *mut fmi2Byte, n: usize) -> fmi2Status { x::serialize::<M>(c, s, b, n) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2DeSerializeFMUstate(c: fmi2Component, b: *const fmi2Byte, n: usize, s: *mut fmi2FMUstate) -> fmi2Status { x::deserialize::<M>(c, b, n, s) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetDirectionalDerivative(c: fmi2Component, _u: *const fmi2ValueReference, _nu: usize, _z: *const fmi2ValueReference, _nz: usize, _dz: *const fmi2Real, _dv: *mut fmi2Real) -> fmi2Status { x::unsupported::<M>(c, Call::GetDirectionalDerivative) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetRealInputDerivatives(c: fmi2Component, _vr: *const fmi2ValueReference, _n: usize, _o: *const fmi2Integer, _v: *const fmi2Real) -> fmi2Status { x::unsupported::<M>(c, Call::SetRealInputDerivatives) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(c: fmi2Component, _vr: *const fmi2ValueReference, _n: usize, _o: *const fmi2Integer, _v: *mut fmi2Real) -> fmi2Status { x::unsupported::<M>(c, Call::GetRealOutputDerivatives) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2DoStep(c: fmi2Component, t: fmi2Real, h: fmi2Real, np: fmi2Boolean) -> fmi2Status { x::do_step::<M>(c, t, h, np) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status { x::cancel_step::<M>(c) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetStatus(c: fmi2Component, k: fmi2StatusKind, v: *mut fmi2Status) -> fmi2Status { x::status::<M, fmi2Status>(c, k, v, |i, k| (k == fmi2DoStepStatus).then(|| if i.state == $crate::fmi2::State::StepFailed { fmi2Discard } else { fmi2OK })) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetRealStatus(c: fmi2Component, k: fmi2StatusKind, v: *mut fmi2Real) -> fmi2Status { x::status::<M, fmi2Real>(c, k, v, |i, k| (k == fmi2LastSuccessfulTime).then(|| i.time_s())) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetIntegerStatus(c: fmi2Component, k: fmi2StatusKind, v: *mut fmi2Integer) -> fmi2Status { x::status::<M, fmi2Integer>(c, k, v, |_, _| None) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetBooleanStatus(c: fmi2Component, k: fmi2StatusKind, v: *mut fmi2Boolean) -> fmi2Status { x::status::<M, fmi2Boolean>(c, k, v, |_, k| (k == fmi2Terminated).then_some(fmi2False)) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetStringStatus(c: fmi2Component, k: fmi2StatusKind, v: *mut fmi2String) -> fmi2Status { x::status::<M, fmi2String>(c, k, v, |_, k| (k == fmi2PendingStatus).then(|| c"".as_ptr())) }
+        }
+    };
+}

@@ -1,0 +1,315 @@
+//! One FMU instance: the model, its values, its call-sequence state and its logger.
+
+use super::ffi::*;
+use super::logger::{Logger, LOG_CATEGORIES};
+use super::model::{Model, ModelError};
+use super::state_machine::{Call, State};
+use super::variables::{SetPhase, Values, VarType};
+use serde::{Deserialize, Serialize};
+
+/// An instance of model `M` behind an `fmi2Component`.
+pub struct Instance<M: Model> {
+    /// Logging to the host.
+    pub logger: Logger,
+    /// Call-sequence state.
+    pub state: State,
+    core: Core<M>,
+    outputs_dirty: bool,
+}
+
+/// Everything that a saved FMU state holds.
+#[derive(Clone, Serialize, Deserialize)]
+#[serde(bound = "M: Model")]
+pub struct Core<M: Model> {
+    model: M,
+    values: Values,
+    start_time_s: f64,
+    time_s: f64,
+    state: State,
+}
+
+/// What a failed check inside an instance returns: the status and the message to log.
+pub type Failure = (fmi2Status, String);
+
+fn err(msg: impl Into<String>) -> Failure {
+    (fmi2Error, msg.into())
+}
+
+impl<M: Model> Instance<M> {
+    /// A freshly instantiated model.
+    pub fn new(logger: Logger) -> Self {
+        Self {
+            logger,
+            state: State::Instantiated,
+            core: Core {
+                model: M::new(),
+                values: Values::from_table(M::variables()),
+                start_time_s: 0.0,
+                time_s: 0.0,
+                state: State::Instantiated,
+            },
+            outputs_dirty: true,
+        }
+    }
+
+    /// Checks that `call` is legal now.
+    pub fn check(&self, call: Call) -> Result<(), Failure> {
+        if call.is_allowed_in(self.state) {
+            Ok(())
+        } else {
+            Err(err(format!(
+                "{} is not allowed in state {:?} (FMI 2.0 call sequence)",
+                call.name(),
+                self.state
+            )))
+        }
+    }
+
+    /// The time of the last successful communication point.
+    pub fn time_s(&self) -> f64 {
+        self.core.time_s
+    }
+
+    /// Read-only access to the values (for tests and tools).
+    pub fn values(&self) -> &Values {
+        &self.core.values
+    }
+
+    /// fmi2SetDebugLogging.
+    pub fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> Result<(), Failure> {
+        self.logger.logging_on = on;
+        if categories.is_empty() {
+            self.logger.enabled = [on; LOG_CATEGORIES.len()];
+        }
+        for cat in categories {
+            let Some(i) = LOG_CATEGORIES.iter().position(|(c, _)| c == cat) else {
+                return Err(err(format!("unknown log category `{cat}`")));
+            };
+            if LOG_CATEGORIES[i].0 == "logAll" {
+                self.logger.enabled = [on; LOG_CATEGORIES.len()];
+            } else {
+                self.logger.enabled[i] = on;
+            }
+        }
+        Ok(())
+    }
+
+    /// fmi2SetupExperiment.
+    pub fn setup_experiment(&mut self, start_time_s: f64) -> Result<(), Failure> {
+        if !start_time_s.is_finite() {
+            return Err(err(format!("start time {start_time_s} is not finite")));
+        }
+        self.core.start_time_s = start_time_s;
+        self.core.time_s = start_time_s;
+        Ok(())
+    }
+
+    /// fmi2EnterInitializationMode.
+    pub fn enter_initialization(&mut self) -> Result<(), Failure> {
+        self.state = State::InitializationMode;
+        self.outputs_dirty = true;
+        Ok(())
+    }
+
+    fn model_failure(e: ModelError) -> Failure {
+        match e {
+            ModelError::Discard(m) => (fmi2Discard, m),
+            ModelError::Error(m) => (fmi2Error, m),
+        }
+    }
+
+    fn refresh(&mut self) -> Result<(), Failure> {
+        let c = &mut self.core;
+        if self.state == State::InitializationMode {
+            c.model
+                .initialize(&c.values, c.start_time_s)
+                .map_err(Self::model_failure)?;
+        }
+        c.model
+            .update_outputs(&mut c.values)
+            .map_err(Self::model_failure)?;
+        self.outputs_dirty = false;
+        Ok(())
+    }
+
+    /// fmi2ExitInitializationMode.
+    pub fn exit_initialization(&mut self) -> Result<(), Failure> {
+        self.refresh()?;
+        self.state = State::StepComplete;
+        Ok(())
+    }
+
+    /// fmi2Terminate.
+    pub fn terminate(&mut self) -> Result<(), Failure> {
+        self.state = State::Terminated;
+        Ok(())
+    }
+
+    /// fmi2Reset: back to the instantiated state with start values.
+    pub fn reset(&mut self) {
+        self.core = Core {
+            model: M::new(),
+            values: Values::from_table(M::variables()),
+            start_time_s: 0.0,
+            time_s: 0.0,
+            state: State::Instantiated,
+        };
+        self.state = State::Instantiated;
+        self.outputs_dirty = true;
+    }
+
+    fn lookup(&self, vr: fmi2ValueReference, ty: VarType) -> Result<usize, Failure> {
+        let table = M::variables();
+        let i = vr as usize;
+        let Some(v) = table.get(i) else {
+            return Err(err(format!(
+                "unknown value reference {vr} ({} has {} variables)",
+                M::MODEL_IDENTIFIER,
+                table.len()
+            )));
+        };
+        if v.var_type != ty {
+            return Err(err(format!(
+                "value reference {vr} (`{}`) is a {:?}, not a {ty:?}",
+                v.name, v.var_type
+            )));
+        }
+        Ok(i)
+    }
+
+    /// fmi2Get{Real,Integer,Boolean}: `out[k]` receives the value of `vrs[k]` as f64.
+    pub fn get(
+        &mut self,
+        vrs: &[fmi2ValueReference],
+        ty: VarType,
+        mut out: impl FnMut(usize, f64),
+    ) -> Result<(), Failure> {
+        if self.outputs_dirty && self.state != State::Error {
+            self.refresh()?;
+        }
+        for (k, &vr) in vrs.iter().enumerate() {
+            let i = self.lookup(vr, ty)?;
+            out(k, self.core.values.real(i));
+        }
+        Ok(())
+    }
+
+    /// fmi2Set{Real,Integer,Boolean}: checks every value first, then applies them all.
+    pub fn set(
+        &mut self,
+        vrs: &[fmi2ValueReference],
+        ty: VarType,
+        value: impl Fn(usize) -> f64,
+    ) -> Result<(), Failure> {
+        let phase = match self.state {
+            State::Instantiated => SetPhase::Instantiated,
+            State::InitializationMode => SetPhase::Initialization,
+            _ => SetPhase::Stepping,
+        };
+        let table = M::variables();
+        for (k, &vr) in vrs.iter().enumerate() {
+            let i = self.lookup(vr, ty)?;
+            let var = &table[i];
+            if !var.settable(phase) {
+                return Err(err(format!(
+                    "`{}` ({:?}, {:?}) cannot be set in state {:?}",
+                    var.name, var.causality, var.variability, self.state
+                )));
+            }
+            let x = value(k);
+            if !x.is_finite() {
+                return Err(err(format!("`{}` was set to {x}, not a finite number", var.name)));
+            }
+            let below = var.min.is_some_and(|m| x < m);
+            let above = var.max.is_some_and(|m| x > m);
+            if below || above {
+                return Err(err(format!(
+                    "`{}` = {x} is outside its range [{}, {}] {}",
+                    var.name,
+                    var.min.map_or("-inf".into(), |m| m.to_string()),
+                    var.max.map_or("inf".into(), |m| m.to_string()),
+                    var.unit
+                )));
+            }
+        }
+        for (k, &vr) in vrs.iter().enumerate() {
+            self.core.values.set_real(vr as usize, value(k));
+        }
+        self.outputs_dirty = true;
+        Ok(())
+    }
+
+    /// fmi2DoStep.
+    pub fn do_step(&mut self, t: f64, h: f64) -> Result<(), Failure> {
+        if !(h > 0.0 && h.is_finite() && t.is_finite()) {
+            return Err(err(format!(
+                "fmi2DoStep needs a finite time and a positive step, got t = {t} s, h = {h} s"
+            )));
+        }
+        let c = &mut self.core;
+        let tol = 1e-9 * c.time_s.abs().max(1.0);
+        if (t - c.time_s).abs() > tol {
+            self.logger.log(
+                fmi2Warning,
+                &format!(
+                    "fmi2DoStep at t = {t} s, but the last communication point was {} s; \
+                     continuing from the given time",
+                    c.time_s
+                ),
+            );
+        }
+        match c.model.do_step(&c.values, t, h) {
+            Ok(()) => {
+                // t + h from the master's own communication point: never accumulated here.
+                c.time_s = t + h;
+                self.outputs_dirty = true;
+                Ok(())
+            }
+            Err(ModelError::Discard(m)) => {
+                self.state = State::StepFailed;
+                Err((fmi2Discard, format!("step from t = {t} s over h = {h} s discarded: {m}")))
+            }
+            Err(ModelError::Error(m)) => Err(err(format!("step at t = {t} s failed: {m}"))),
+        }
+    }
+
+    /// fmi2GetFMUstate: a boxed copy of the core.
+    pub fn save(&self) -> Box<Core<M>> {
+        let mut core = self.core.clone();
+        core.state = self.state;
+        Box::new(core)
+    }
+
+    /// fmi2SetFMUstate.
+    pub fn restore(&mut self, core: &Core<M>) {
+        self.core = core.clone();
+        self.state = core.state;
+        self.outputs_dirty = true;
+    }
+
+    /// fmi2SerializeFMUstate: the identifier, the GUID and the postcard encoding of the core.
+    pub fn serialize(core: &Core<M>) -> Result<Vec<u8>, Failure> {
+        let mut bytes = Vec::from(M::GUID.as_bytes());
+        postcard::to_io(core, &mut bytes)
+            .map_err(|e| err(format!("could not serialize the FMU state: {e}")))?;
+        Ok(bytes)
+    }
+
+    /// fmi2DeSerializeFMUstate.
+    pub fn deserialize(bytes: &[u8]) -> Result<Core<M>, Failure> {
+        let guid = M::GUID.as_bytes();
+        if bytes.len() < guid.len() || &bytes[..guid.len()] != guid {
+            return Err(err(format!(
+                "the serialized state does not belong to {} (GUID {})",
+                M::MODEL_IDENTIFIER,
+                M::GUID
+            )));
+        }
+        let core: Core<M> = postcard::from_bytes(&bytes[guid.len()..])
+            .map_err(|e| err(format!("the serialized FMU state is corrupt: {e}")))?;
+        if core.values.len() != M::variables().len() {
+            return Err(err("the serialized FMU state has the wrong number of variables"));
+        }
+        Ok(core)
+    }
+}

@@ -1,0 +1,48 @@
+//! The one trait a model implements to become an FMI 2.0 co-simulation FMU.
+
+use super::variables::{Values, Variable};
+use serde::{de::DeserializeOwned, Serialize};
+
+/// How a model call failed; the export layer maps each kind to an FMI status.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum ModelError {
+    /// The step cannot be taken as asked but the instance is intact (fmi2Discard): for example
+    /// a solver that did not converge. The master may retry with a smaller step.
+    #[error("{0}")]
+    Discard(String),
+    /// Bad input or parameter values (fmi2Error). The message names the variable.
+    #[error("{0}")]
+    Error(String),
+}
+
+/// A co-simulation model. It knows nothing of FMI calls: it reads and writes [`Values`].
+///
+/// The model is `Clone + Serialize` so that the export layer can get, set and serialize its
+/// state for rollback without any model-specific code.
+pub trait Model: Clone + Serialize + DeserializeOwned + Send + 'static {
+    /// The `modelIdentifier` (also the crate, the XML file and the library name).
+    const MODEL_IDENTIFIER: &'static str;
+    /// The GUID, checked at `fmi2Instantiate`.
+    const GUID: &'static str;
+    /// One line describing the model, for `modelDescription.xml`.
+    const DESCRIPTION: &'static str;
+    /// Default experiment stop time and step size (s).
+    const DEFAULT_EXPERIMENT: (f64, f64);
+
+    /// The variable table; value reference = index.
+    fn variables() -> &'static [Variable];
+
+    /// A new model before any parameter is applied.
+    fn new() -> Self;
+
+    /// Builds the internal state from the parameters and start values in `values` at time
+    /// `start_time_s`. Called (possibly several times) during initialization mode and once at
+    /// its exit; it must be idempotent.
+    fn initialize(&mut self, values: &Values, start_time_s: f64) -> Result<(), ModelError>;
+
+    /// Writes every output from the current state and inputs.
+    fn update_outputs(&mut self, values: &mut Values) -> Result<(), ModelError>;
+
+    /// Advances the state from `time_s` over `step_s`, with the inputs held in `values`.
+    fn do_step(&mut self, values: &Values, time_s: f64, step_s: f64) -> Result<(), ModelError>;
+}
