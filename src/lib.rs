@@ -10,5 +10,6 @@
 
 pub mod cli;
 pub mod fmi2;
+pub mod master;
 pub mod packaging;
 pub mod units;

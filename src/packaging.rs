@@ -38,7 +38,8 @@ pub fn cargo_build_release(root: &Path, ids: &[String]) -> anyhow::Result<()> {
     Ok(())
 }
 
-fn target_dir(root: &Path) -> PathBuf {
+/// The cargo target directory (`CARGO_TARGET_DIR` or `root/target`).
+pub fn target_dir(root: &Path) -> PathBuf {
     std::env::var_os("CARGO_TARGET_DIR")
         .map(PathBuf::from)
         .unwrap_or_else(|| root.join("target"))
@@ -46,7 +47,10 @@ fn target_dir(root: &Path) -> PathBuf {
 
 /// The documentation page's path for `id`, written by the FMU crate's test.
 pub fn doc_path(root: &Path, id: &str) -> PathBuf {
-    target_dir(root).join("fmu").join("doc").join(format!("{id}.html"))
+    target_dir(root)
+        .join("fmu")
+        .join("doc")
+        .join(format!("{id}.html"))
 }
 
 /// Zips the FMU `id` and returns its path.
@@ -56,27 +60,50 @@ pub fn package(root: &Path, id: &str) -> anyhow::Result<PathBuf> {
     let doc = doc_path(root, id);
     let xml_text = fs::read(&xml).with_context(|| format!("reading {}", xml.display()))?;
     let lib_bytes = fs::read(&lib).with_context(|| {
-        format!("reading {} (build it with cargo build --release -p {id})", lib.display())
+        format!(
+            "reading {} (build it with cargo build --release -p {id})",
+            lib.display()
+        )
     })?;
     let doc_text = fs::read(&doc).with_context(|| {
-        format!("reading {} (written by `cargo test -p {id}`)", doc.display())
+        format!(
+            "reading {} (written by `cargo test -p {id}`)",
+            doc.display()
+        )
     })?;
     let out_dir = target_dir(root).join("fmu");
     fs::create_dir_all(&out_dir)?;
     let out = out_dir.join(format!("{id}.fmu"));
-    let file = fs::File::create(&out).with_context(|| format!("creating {}", out.display()))?;
+    write_fmu(&out, id, &xml_text, &lib_bytes, Some(&doc_text))?;
+    Ok(out)
+}
+
+/// Writes the FMU archive `out` for `id`: `modelDescription.xml`, `binaries/linux64/<id>.so`
+/// and, when given, `documentation/index.html`. The one zip writer of the project (the
+/// master's tests package their test FMUs with it too).
+pub fn write_fmu(
+    out: &Path,
+    id: &str,
+    xml: &[u8],
+    lib: &[u8],
+    doc: Option<&[u8]>,
+) -> anyhow::Result<()> {
+    let file = fs::File::create(out).with_context(|| format!("creating {}", out.display()))?;
     let mut zip = zip::ZipWriter::new(file);
     let opts = zip::write::SimpleFileOptions::default()
         .compression_method(zip::CompressionMethod::Deflated)
         .unix_permissions(0o644);
-    for (name, bytes) in [
-        ("modelDescription.xml".to_string(), &xml_text),
-        (format!("binaries/linux64/{id}.so"), &lib_bytes),
-        ("documentation/index.html".to_string(), &doc_text),
-    ] {
+    let mut entries = vec![
+        ("modelDescription.xml".to_string(), xml),
+        (format!("binaries/linux64/{id}.so"), lib),
+    ];
+    if let Some(d) = doc {
+        entries.push(("documentation/index.html".to_string(), d));
+    }
+    for (name, bytes) in entries {
         zip.start_file(name.as_str(), opts)?;
         zip.write_all(bytes)?;
     }
     zip.finish()?;
-    Ok(out)
+    Ok(())
 }

@@ -1,0 +1,134 @@
+//! The host side of the FMI logger: `logger.c` formats the variadic message and calls
+#![allow(non_upper_case_globals)]
+//! [`sink`] with the finished text. Each instance keeps its last messages so that an error
+//! can quote what the FMU said.
+
+use crate::fmi2::ffi::*;
+use std::collections::VecDeque;
+use std::ffi::{c_char, c_int, c_void, CStr};
+use std::sync::Mutex;
+
+extern "C" {
+    /// The variadic logger compiled from `src/master/logger.c`.
+    fn arcc_master_logger(
+        env: *mut c_void,
+        instance: *const c_char,
+        status: c_int,
+        category: *const c_char,
+        fmt: *const c_char,
+        ...
+    );
+}
+
+/// How many messages an instance keeps.
+const KEPT: usize = 8;
+
+/// The component environment handed to an FMU. `sink` must stay the first field: the C side
+/// reads it from there.
+#[repr(C)]
+pub struct LogEnv {
+    sink: unsafe extern "C" fn(*mut c_void, *const c_char, c_int, *const c_char, *const c_char),
+    /// Messages at or above this status are echoed to stderr.
+    pub echo_from: fmi2Status,
+    /// The last messages, oldest first, as `[status] category: text`.
+    pub recent: Mutex<VecDeque<String>>,
+}
+
+fn status_name(s: fmi2Status) -> &'static str {
+    match s {
+        fmi2OK => "OK",
+        fmi2Warning => "Warning",
+        fmi2Discard => "Discard",
+        fmi2Error => "Error",
+        fmi2Fatal => "Fatal",
+        fmi2Pending => "Pending",
+        _ => "?",
+    }
+}
+
+unsafe fn text<'a>(p: *const c_char) -> std::borrow::Cow<'a, str> {
+    if p.is_null() {
+        "".into()
+    } else {
+        CStr::from_ptr(p).to_string_lossy()
+    }
+}
+
+/// Called by `logger.c` with the formatted message.
+unsafe extern "C" fn sink(
+    env: *mut c_void,
+    instance: *const c_char,
+    status: c_int,
+    category: *const c_char,
+    message: *const c_char,
+) {
+    let env = &*(env as *const LogEnv);
+    let line = format!(
+        "[{}] {}: {}",
+        status_name(status),
+        text(category),
+        text(message)
+    );
+    if status >= env.echo_from {
+        eprintln!("{}: {line}", text(instance));
+    }
+    if let Ok(mut q) = env.recent.lock() {
+        if q.len() == KEPT {
+            q.pop_front();
+        }
+        q.push_back(line);
+    }
+}
+
+impl LogEnv {
+    /// A boxed environment (its address is handed to the FMU and must not move).
+    pub fn new(echo_from: fmi2Status) -> Box<Self> {
+        Box::new(Self {
+            sink,
+            echo_from,
+            recent: Mutex::new(VecDeque::new()),
+        })
+    }
+
+    /// The callback table for fmi2Instantiate.
+    pub fn callbacks(self: &Box<Self>) -> fmi2CallbackFunctions {
+        // SAFETY: the C function has exactly the fmi2CallbackLogger signature.
+        let logger: unsafe extern "C" fn(
+            fmi2ComponentEnvironment,
+            fmi2String,
+            fmi2Status,
+            fmi2String,
+            fmi2String,
+            ...
+        ) = arcc_master_logger;
+        fmi2CallbackFunctions {
+            logger: Some(logger),
+            allocate_memory: Some(alloc),
+            free_memory: Some(free),
+            step_finished: None,
+            component_environment: &**self as *const LogEnv as *mut c_void,
+        }
+    }
+
+    /// The kept messages as a sentence tail (`": msg; msg"`), empty if none; clears them.
+    pub fn take_tail(&self) -> String {
+        let mut q = match self.recent.lock() {
+            Ok(q) => q,
+            Err(p) => p.into_inner(),
+        };
+        if q.is_empty() {
+            return String::new();
+        }
+        let joined: Vec<String> = q.drain(..).collect();
+        format!(" (FMU log: {})", joined.join("; "))
+    }
+}
+
+extern "C" {
+    fn calloc(n: usize, size: usize) -> *mut c_void;
+    fn free(p: *mut c_void);
+}
+
+unsafe extern "C" fn alloc(n: usize, size: usize) -> *mut c_void {
+    calloc(n, size)
+}

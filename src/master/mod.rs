@@ -1,0 +1,17 @@
+//! The co-simulation master: loads FMI 2.0 co-simulation FMUs (ours and third-party), reads
+//! SSP system descriptions, checks the wiring, and steps the system with Gauss-Seidel or
+//! Jacobi coupling, algebraic-loop solving, variable steps and rollback.
+//!
+//! The pieces, in the order a run uses them: [`fmu`] (unzip, [`description`], [`library`]),
+//! [`instance`] (safe calls), [`ssp`] (the system file), [`system`] (resolution and
+//! [`check`]s), [`graph`] (Tarjan SCCs and the evaluation order), [`simulation`] (the
+//! algorithms), [`results`] (CSV) and [`plot`].
+
+pub mod description;
+pub mod error;
+pub mod fmu;
+pub mod instance;
+pub mod library;
+pub mod logger;
+
+pub use error::{MasterError, Result};

@@ -1,0 +1,63 @@
+//! Test FMU `mt_faulty`: an integrator `x' = u` that returns fmi2Discard for steps longer
+//! than `max_step_s` and fmi2Error for a step that reaches `error_time_s`.
+
+use arcc::fmi2::{Model, ModelError, Values, Variable};
+use serde::{Deserialize, Serialize};
+
+arcc::fmi2_variables! {
+    u: Real, Input, Continuous, "", start Some(1.0), "Rate";
+    max_step_s: Real, Parameter, Fixed, "s", start Some(1e300), "Longest step accepted";
+    error_time_s: Real, Parameter, Fixed, "s", start Some(1e300), "Time at which a step fails";
+    x: Real, Output, Continuous, "", start None, "Integral of u", deps [];
+    steps: Integer, Output, Discrete, "", start None, "Accepted steps", deps [];
+}
+
+/// The faulty integrator.
+#[derive(Clone, Serialize, Deserialize)]
+pub struct Faulty {
+    x: f64,
+    steps: i32,
+}
+
+impl Model for Faulty {
+    const MODEL_IDENTIFIER: &'static str = "mt_faulty";
+    const GUID: &'static str = "{6d1c1f0e-0000-4000-8000-00000000a005}";
+    const DESCRIPTION: &'static str =
+        "Test integrator that discards long steps and fails at a set time";
+    const DEFAULT_EXPERIMENT: (f64, f64) = (1.0, 0.1);
+    fn variables() -> &'static [Variable] {
+        VARIABLES
+    }
+    fn new() -> Self {
+        Faulty { x: 0.0, steps: 0 }
+    }
+    fn initialize(&mut self, _: &Values, _: f64) -> Result<(), ModelError> {
+        self.x = 0.0;
+        self.steps = 0;
+        Ok(())
+    }
+    fn update_outputs(&mut self, v: &mut Values) -> Result<(), ModelError> {
+        v.set_real(Vr::x, self.x);
+        v.set_integer(Vr::steps, self.steps);
+        Ok(())
+    }
+    fn do_step(&mut self, v: &Values, t: f64, h: f64) -> Result<(), ModelError> {
+        if h > v.real(Vr::max_step_s) * (1.0 + 1e-12) {
+            return Err(ModelError::Discard(format!(
+                "step {h} s is longer than max_step_s = {} s",
+                v.real(Vr::max_step_s)
+            )));
+        }
+        if t + h >= v.real(Vr::error_time_s) * (1.0 - 1e-12) {
+            return Err(ModelError::Error(format!(
+                "planned failure at error_time_s = {} s",
+                v.real(Vr::error_time_s)
+            )));
+        }
+        self.x += v.real(Vr::u) * h;
+        self.steps += 1;
+        Ok(())
+    }
+}
+
+arcc::export_fmi2!(Faulty);
