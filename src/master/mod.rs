@@ -7,11 +7,18 @@
 //! [`check`]s), [`graph`] (Tarjan SCCs and the evaluation order), [`simulation`] (the
 //! algorithms), [`results`] (CSV) and [`plot`].
 
+pub mod check;
 pub mod description;
 pub mod error;
 pub mod fmu;
+pub mod graph;
 pub mod instance;
 pub mod library;
 pub mod logger;
+pub mod loops;
+pub mod ports;
+pub mod ssp;
+pub mod system;
+pub mod xml;
 
 pub use error::{MasterError, Result};

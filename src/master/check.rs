@@ -1,0 +1,273 @@
+//! The checks before a run: every connection goes from an output to an input of the same
+//! type, units agree (SI exponents; factor and offset become a conversion), no input has two
+//! drivers, and every parameter binding names a settable variable of the right type. Errors
+//! name the file, the variables and the reason; unconnected inputs are warnings.
+
+use super::description::{Causality, ModelDescription, VarKind};
+use super::error::{MasterError, Result};
+use super::ssp::Value;
+use super::system::{Link, VarRef, Wiring};
+use crate::units::BaseUnit;
+
+fn kind_name(k: VarKind) -> &'static str {
+    match k {
+        VarKind::Real => "Real",
+        VarKind::Integer => "Integer",
+        VarKind::Boolean => "Boolean",
+        VarKind::String => "String",
+        VarKind::Enumeration => "Enumeration",
+    }
+}
+
+/// Integer and Enumeration values travel the same way.
+fn same_kind(a: VarKind, b: VarKind) -> bool {
+    let norm = |k| {
+        if k == VarKind::Enumeration {
+            VarKind::Integer
+        } else {
+            k
+        }
+    };
+    norm(a) == norm(b)
+}
+
+fn unit_of(w: &Wiring, md: &ModelDescription, unit: &str) -> Option<BaseUnit> {
+    md.base_unit(unit)
+        .or_else(|| w.ssp.units.iter().find(|u| u.name == unit).map(|u| u.base))
+}
+
+fn describe(b: &BaseUnit) -> String {
+    let mut parts: Vec<String> = crate::units::EXPONENT_NAMES
+        .iter()
+        .zip(b.exponents)
+        .filter(|(_, e)| *e != 0)
+        .map(|(n, e)| {
+            if e == 1 {
+                n.to_string()
+            } else {
+                format!("{n}^{e}")
+            }
+        })
+        .collect();
+    if parts.is_empty() {
+        parts.push("1".into());
+    }
+    parts.join(".")
+}
+
+/// Resolves the connections and parameters of `w` and checks them; `sets` are
+/// `component.variable=value` overrides.
+pub fn resolve(w: &mut Wiring, sets: &[String]) -> Result<()> {
+    let mut problems = Vec::new();
+    let mut links = Vec::new();
+    let var = |w: &Wiring, comp: &str, name: &str, problems: &mut Vec<String>| -> Option<VarRef> {
+        let Some(c) = w.component(comp) else {
+            problems.push(format!(
+                "{comp}.{name}: no component `{comp}` in the system"
+            ));
+            return None;
+        };
+        match w.components[c].fmu.description.variable(name) {
+            Some((v, _)) => Some(VarRef { comp: c, var: v }),
+            None => {
+                problems.push(format!(
+                    "{comp}.{name}: no variable `{name}` in {}",
+                    w.components[c].fmu.path.display()
+                ));
+                None
+            }
+        }
+    };
+    for c in &w.ssp.connections.clone() {
+        let from = var(w, &c.start_element, &c.start_connector, &mut problems);
+        let to = var(w, &c.end_element, &c.end_connector, &mut problems);
+        let (Some(from), Some(to)) = (from, to) else {
+            continue;
+        };
+        let (vf, vt) = (w.variable(from).clone(), w.variable(to).clone());
+        let label = format!("{} -> {}", w.name(from), w.name(to));
+        if vf.causality != Causality::Output {
+            problems.push(format!(
+                "{label}: the source is a {:?}, not an output",
+                vf.causality
+            ));
+            continue;
+        }
+        if vt.causality != Causality::Input {
+            problems.push(format!(
+                "{label}: the target is a {:?}, not an input",
+                vt.causality
+            ));
+            continue;
+        }
+        if !same_kind(vf.kind, vt.kind) || vf.kind == VarKind::String {
+            problems.push(format!(
+                "{label}: type mismatch: {} output to {} input",
+                kind_name(vf.kind),
+                kind_name(vt.kind)
+            ));
+            continue;
+        }
+        let (mut factor, mut offset) = (1.0, 0.0);
+        if let Some((f, o)) = c.transformation {
+            if vf.kind != VarKind::Real {
+                problems.push(format!(
+                    "{label}: a LinearTransformation needs Real connectors"
+                ));
+                continue;
+            }
+            (factor, offset) = (f, o);
+        } else if let (Some(uf), Some(ut)) = (&vf.unit, &vt.unit) {
+            let mdf = &w.components[from.comp].fmu.description;
+            let mdt = &w.components[to.comp].fmu.description;
+            match (unit_of(w, mdf, uf), unit_of(w, mdt, ut)) {
+                (Some(bf), Some(bt)) => {
+                    if bf.exponents != bt.exponents {
+                        problems.push(format!(
+                            "{label}: unit mismatch: {uf} ({}) to {ut} ({})",
+                            describe(&bf),
+                            describe(&bt)
+                        ));
+                        continue;
+                    }
+                    // SI value = factor * x + offset on both sides (FMI 2.0 BaseUnit).
+                    factor = bf.factor / bt.factor;
+                    offset = (bf.offset - bt.offset) / bt.factor;
+                }
+                _ => w.warnings.push(format!(
+                    "{label}: unit `{uf}` or `{ut}` has no definition; not checked"
+                )),
+            }
+        }
+        check_connector_unit(w, from, &mut problems);
+        check_connector_unit(w, to, &mut problems);
+        links.push(Link {
+            from,
+            to,
+            kind: vf.kind,
+            factor,
+            offset,
+        });
+    }
+    for (i, a) in links.iter().enumerate() {
+        if let Some(b) = links[..i].iter().find(|b| b.to == a.to) {
+            problems.push(format!(
+                "{}: two drivers ({} and {})",
+                w.name(a.to),
+                w.name(b.from),
+                w.name(a.from)
+            ));
+        }
+    }
+    for (comp, c) in w.components.iter().enumerate() {
+        for (v, sv) in c.fmu.description.variables.iter().enumerate() {
+            let r = VarRef { comp, var: v };
+            if sv.causality == Causality::Input && !links.iter().any(|l| l.to == r) {
+                w.warnings.push(format!(
+                    "{}.{}: input is not connected; it keeps its start value {}",
+                    c.name,
+                    sv.name,
+                    sv.start.as_deref().unwrap_or("(none)")
+                ));
+            }
+        }
+    }
+    let mut params = Vec::new();
+    for p in &w.ssp.parameters {
+        let origin = p.origin.display().to_string();
+        if let Some(r) = var(w, &p.component, &p.variable, &mut problems) {
+            match check_value(w, r, p.value.clone()) {
+                Ok(v) => params.push((r, v)),
+                Err(e) => problems.push(format!("{origin}: {e}")),
+            }
+        }
+    }
+    for s in sets {
+        match parse_set(w, s) {
+            Ok(pv) => params.push(pv),
+            Err(e) => problems.push(format!("--set {s}: {e}")),
+        }
+    }
+    if !problems.is_empty() {
+        return Err(MasterError::Check {
+            path: w.path.clone(),
+            problems,
+        });
+    }
+    w.links = links;
+    w.parameters = params;
+    Ok(())
+}
+
+/// A unit declared on the `.ssd` connector must agree with the FMU's.
+fn check_connector_unit(w: &Wiring, r: VarRef, problems: &mut Vec<String>) {
+    let comp = &w.ssp.components[r.comp];
+    let sv = w.variable(r);
+    let Some(conn) = comp.connectors.iter().find(|c| c.name == sv.name) else {
+        return;
+    };
+    if let (Some(cu), Some(fu)) = (&conn.unit, &sv.unit) {
+        let md = &w.components[r.comp].fmu.description;
+        let a = unit_of(w, md, cu).map(|b| b.exponents);
+        let b = unit_of(w, md, fu).map(|b| b.exponents);
+        if cu != fu && a != b {
+            problems.push(format!(
+                "{}: the .ssd connector declares unit {cu}, the FMU declares {fu}",
+                w.name(r)
+            ));
+        }
+    }
+}
+
+/// Checks that `value` may be applied to `r` and converts it to the variable's type.
+pub fn check_value(w: &Wiring, r: VarRef, value: Value) -> std::result::Result<Value, String> {
+    let sv = w.variable(r);
+    let name = w.name(r);
+    let settable = matches!(sv.causality, Causality::Parameter | Causality::Input)
+        && sv.variability != "constant";
+    if !settable {
+        return Err(format!(
+            "{name} is a {:?} ({}) and cannot be set",
+            sv.causality, sv.variability
+        ));
+    }
+    match (sv.kind, value) {
+        (VarKind::Real, Value::Real(x)) => Ok(Value::Real(x)),
+        (VarKind::Real, Value::Integer(i)) => Ok(Value::Real(i as f64)),
+        (VarKind::Integer | VarKind::Enumeration, Value::Integer(i)) => Ok(Value::Integer(i)),
+        (VarKind::Boolean, Value::Boolean(b)) => Ok(Value::Boolean(b)),
+        (VarKind::String, Value::String(s)) => Ok(Value::String(s)),
+        (k, v) => Err(format!(
+            "{name} is {}, the value {v:?} is not",
+            kind_name(k)
+        )),
+    }
+}
+
+/// Parses `component.variable=value` with the variable's own type.
+pub fn parse_set(w: &Wiring, s: &str) -> std::result::Result<(VarRef, Value), String> {
+    let (name, text) = s
+        .split_once('=')
+        .ok_or("expected component.variable=value")?;
+    let r = w
+        .lookup(name.trim())
+        .ok_or_else(|| format!("no variable `{}` in the system", name.trim()))?;
+    let text = text.trim();
+    let value = match w.variable(r).kind {
+        VarKind::Real => Value::Real(
+            text.parse()
+                .map_err(|_| format!("`{text}` is not a number"))?,
+        ),
+        VarKind::Integer | VarKind::Enumeration => Value::Integer(
+            text.parse()
+                .map_err(|_| format!("`{text}` is not an integer"))?,
+        ),
+        VarKind::Boolean => Value::Boolean(match text {
+            "true" | "1" => true,
+            "false" | "0" => false,
+            _ => return Err(format!("`{text}` is not a boolean")),
+        }),
+        VarKind::String => Value::String(text.to_string()),
+    };
+    Ok((r, check_value(w, r, value)?))
+}

@@ -1,0 +1,111 @@
+//! A small element tree read with quick-xml, by local name: SSP files may spell their
+//! namespace prefixes any way (`ssd:`, `ssc:`, a default namespace), so prefixes are dropped
+//! and `xmlns` declarations ignored.
+
+use super::error::{MasterError, Result};
+use quick_xml::events::{BytesStart, Event};
+use std::path::Path;
+
+/// An element: local name, attributes by local name, child elements.
+#[derive(Clone, Debug, Default)]
+pub struct Element {
+    /// Local name (`Component` for `ssd:Component`).
+    pub name: String,
+    /// Attributes (local names, unescaped values), without `xmlns` declarations.
+    pub attrs: Vec<(String, String)>,
+    /// Child elements in order.
+    pub children: Vec<Element>,
+}
+
+fn local(s: &str) -> String {
+    match s.rfind(':') {
+        Some(i) => s[i + 1..].to_string(),
+        None => s.to_string(),
+    }
+}
+
+fn element(e: &BytesStart<'_>, path: &Path) -> Result<Element> {
+    let mut attrs = Vec::new();
+    for a in e.attributes() {
+        let a = a.map_err(|err| MasterError::MalformedXml {
+            path: path.to_path_buf(),
+            reason: err.to_string(),
+        })?;
+        let key: &str = a.key.as_ref();
+        if key == "xmlns" || key.starts_with("xmlns:") {
+            continue;
+        }
+        let value = a
+            .normalized_value(quick_xml::XmlVersion::Implicit1_0)
+            .map_err(|err| MasterError::MalformedXml {
+                path: path.to_path_buf(),
+                reason: err.to_string(),
+            })?
+            .into_owned();
+        attrs.push((local(key), value));
+    }
+    Ok(Element {
+        name: local(e.name().as_ref()),
+        attrs,
+        children: Vec::new(),
+    })
+}
+
+/// Parses `text`; `path` names the file in errors.
+pub fn parse(text: &str, path: &Path) -> Result<Element> {
+    let bad = |reason: String| MasterError::MalformedXml {
+        path: path.to_path_buf(),
+        reason,
+    };
+    let mut reader = quick_xml::Reader::from_str(text);
+    let mut stack: Vec<Element> = Vec::new();
+    loop {
+        let pos = reader.buffer_position();
+        match reader.read_event() {
+            Err(e) => return Err(bad(format!("at byte {pos}: {e}"))),
+            Ok(Event::Start(e)) => stack.push(element(&e, path)?),
+            Ok(Event::Empty(e)) => {
+                let el = element(&e, path)?;
+                match stack.last_mut() {
+                    Some(parent) => parent.children.push(el),
+                    None => return Ok(el),
+                }
+            }
+            Ok(Event::End(_)) => {
+                let el = stack
+                    .pop()
+                    .ok_or_else(|| bad("unbalanced end tag".into()))?;
+                match stack.last_mut() {
+                    Some(parent) => parent.children.push(el),
+                    None => return Ok(el),
+                }
+            }
+            Ok(Event::Eof) => {
+                return Err(bad(
+                    "unexpected end of file (no root element or an unclosed element)".into(),
+                ))
+            }
+            Ok(_) => {}
+        }
+    }
+}
+
+impl Element {
+    /// The attribute `name`, if present.
+    pub fn attr(&self, name: &str) -> Option<&str> {
+        self.attrs
+            .iter()
+            .find(|(k, _)| k == name)
+            .map(|(_, v)| v.as_str())
+    }
+
+    /// The first child called `name`.
+    pub fn child(&self, name: &str) -> Option<&Element> {
+        self.children.iter().find(|c| c.name == name)
+    }
+
+    /// Every child called `name`.
+    pub fn children_named<'a>(&'a self, name: &'a str) -> impl Iterator<Item = &'a Element> + 'a {
+        self.children.iter().filter(move |c| c.name == name)
+    }
+}
