@@ -8,6 +8,7 @@
 //! algorithms), [`results`] (CSV) and [`plot`].
 
 pub mod check;
+pub mod control;
 pub mod description;
 pub mod error;
 pub mod fmu;
@@ -16,9 +17,16 @@ pub mod instance;
 pub mod library;
 pub mod logger;
 pub mod loops;
+pub mod plot;
 pub mod ports;
+pub mod results;
+pub mod simulation;
 pub mod ssp;
+pub mod stop;
 pub mod system;
 pub mod xml;
 
+pub use control::run;
 pub use error::{MasterError, Result};
+pub use simulation::{Algorithm, Options};
+pub use system::Wiring;

@@ -65,3 +65,14 @@ impl Model for PointMass {
 }
 
 arcc::export_fmi2!(PointMass);
+
+/// This FMU's modelDescription.xml, for the master's tests to package it.
+#[no_mangle]
+pub extern "C" fn mt_model_description() -> *const std::ffi::c_char {
+    static XML: std::sync::OnceLock<std::ffi::CString> = std::sync::OnceLock::new();
+    XML.get_or_init(|| {
+        std::ffi::CString::new(arcc::fmi2::description::model_description::<PointMass>())
+            .unwrap_or_default()
+    })
+    .as_ptr()
+}

@@ -1,0 +1,83 @@
+//! `arcc check SYSTEM`: load the system and its FMUs and validate connections, types, units
+//! and parameters without running; print the evaluation order and the algebraic loops.
+
+use crate::master::graph::{self, Block};
+use crate::master::Wiring;
+use std::path::PathBuf;
+
+/// Arguments of `arcc check`.
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    /// The system: a `.ssd` file or an `.ssp` archive.
+    pub system: PathBuf,
+    /// Extra component.variable=value assignments to check.
+    #[arg(long = "set")]
+    pub sets: Vec<String>,
+    /// Print one JSON object.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// Runs `arcc check`.
+pub fn run(a: Args) -> anyhow::Result<()> {
+    let w = Wiring::load(&a.system, &a.sets)?;
+    let plan = graph::plan(&w);
+    let gs: Vec<String> = plan
+        .gauss_seidel
+        .iter()
+        .map(|&c| w.components[c].name.clone())
+        .collect();
+    let mut order = Vec::new();
+    let mut loops = Vec::new();
+    for b in &plan.propagation {
+        match b {
+            Block::Update(c) => order.push(w.components[*c].name.clone()),
+            Block::Loop { names, .. } => {
+                order.push(format!("loop({})", names.join(", ")));
+                loops.push(names.clone());
+            }
+        }
+    }
+    let links: Vec<String> = w
+        .links
+        .iter()
+        .map(|l| {
+            let conv = if l.factor != 1.0 || l.offset != 0.0 {
+                format!(" (x {} + {})", l.factor, l.offset)
+            } else {
+                String::new()
+            };
+            format!("{} -> {}{conv}", w.name(l.from), w.name(l.to))
+        })
+        .collect();
+    if a.json {
+        let v = serde_json::json!({
+            "ok": true, "components": w.components.len(), "connections": links,
+            "warnings": w.warnings, "gauss_seidel_order": gs, "propagation": order, "loops": loops,
+        });
+        println!("{v}");
+        return Ok(());
+    }
+    for warning in &w.warnings {
+        println!("warning: {warning}");
+    }
+    println!(
+        "{}: {} components, {} connections: OK",
+        a.system.display(),
+        w.components.len(),
+        links.len()
+    );
+    for l in &links {
+        println!("  {l}");
+    }
+    println!("Gauss-Seidel order: {}", gs.join(" -> "));
+    println!(
+        "propagation order: {}",
+        if order.is_empty() {
+            "(none needed)".into()
+        } else {
+            order.join(" -> ")
+        }
+    );
+    Ok(())
+}

@@ -1,0 +1,122 @@
+//! `arcc run SYSTEM`: simulate an SSP system and write its results as CSV.
+
+use crate::master::results::{Both, Csv, RowSink, Table};
+use crate::master::{self, Algorithm, Options, Wiring};
+use std::path::PathBuf;
+
+/// Arguments of `arcc run`.
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    /// The system: a `.ssd` file or an `.ssp` archive.
+    pub system: PathBuf,
+    /// Stop time (s); default from the system's or the first FMU's DefaultExperiment.
+    #[arg(long)]
+    pub stop_time: Option<f64>,
+    /// Start time (s).
+    #[arg(long)]
+    pub start_time: Option<f64>,
+    /// Macro step (s); the initial step with --variable-step.
+    #[arg(long)]
+    pub step: Option<f64>,
+    /// Coupling algorithm: gauss-seidel or jacobi.
+    #[arg(long)]
+    pub algorithm: Option<String>,
+    /// Jacobi only: step the FMUs on parallel threads (pays off for heavy FMUs only).
+    #[arg(long)]
+    pub parallel: bool,
+    /// Error-controlled variable macro steps with this relative tolerance.
+    #[arg(long, value_name = "TOL")]
+    pub variable_step: Option<f64>,
+    /// Smallest step (s) for variable steps.
+    #[arg(long)]
+    pub min_step: Option<f64>,
+    /// Largest step (s) for variable steps.
+    #[arg(long)]
+    pub max_step: Option<f64>,
+    /// Set a parameter or input start: component.variable=value (repeatable).
+    #[arg(long = "set", value_name = "COMP.VAR=VALUE")]
+    pub sets: Vec<String>,
+    /// Variables to record, comma separated (default: every output).
+    #[arg(long, value_delimiter = ',')]
+    pub record: Vec<String>,
+    /// Stop when a Boolean becomes true (`comp.var`) or a threshold is crossed (`comp.var < 0`).
+    #[arg(long = "stop-when")]
+    pub stop_when: Vec<String>,
+    /// The results file.
+    #[arg(long, default_value = "results.csv")]
+    pub out: PathBuf,
+    /// Variables to plot, comma separated.
+    #[arg(long, value_delimiter = ',')]
+    pub plot: Vec<String>,
+    /// The plot file (SVG).
+    #[arg(long, default_value = "results.svg")]
+    pub plot_out: PathBuf,
+    /// Do not save FMU states before each step (a Discard then ends the run).
+    #[arg(long)]
+    pub no_rollback: bool,
+    /// Print the summary as one JSON object.
+    #[arg(long)]
+    pub json: bool,
+}
+
+impl Args {
+    /// The master options these arguments ask for.
+    pub fn options(&self) -> anyhow::Result<Options> {
+        Ok(Options {
+            start_time_s: self.start_time,
+            stop_time_s: self.stop_time,
+            step_s: self.step,
+            algorithm: self
+                .algorithm
+                .as_deref()
+                .map(str::parse::<Algorithm>)
+                .transpose()?,
+            parallel: self.parallel,
+            tolerance: self.variable_step,
+            min_step_s: self.min_step,
+            max_step_s: self.max_step,
+            record: self.record.clone(),
+            stop_when: self.stop_when.clone(),
+            rollback: !self.no_rollback,
+            profile: true,
+            progress: !self.json,
+            ..Options::default()
+        })
+    }
+}
+
+/// Runs `arcc run`.
+pub fn run(a: Args) -> anyhow::Result<()> {
+    let opts = a.options()?;
+    let wiring = Wiring::load(&a.system, &a.sets)?;
+    for w in &wiring.warnings {
+        eprintln!("warning: {w}");
+    }
+    let mut csv = Csv::create(&a.out)?;
+    let mut table = Table::default();
+    let plotting = !a.plot.is_empty();
+    let result = if plotting {
+        master::run(&wiring, &opts, &mut Both(&mut csv, &mut table))
+    } else {
+        master::run(&wiring, &opts, &mut csv as &mut dyn RowSink)
+    };
+    let summary = result.map_err(|e| {
+        anyhow::anyhow!(
+            "{e}\n(results up to the failure are in {})",
+            a.out.display()
+        )
+    })?;
+    if plotting {
+        crate::master::plot::plot_svg(&table, &a.plot, &a.plot_out)?;
+    }
+    if a.json {
+        println!("{}", serde_json::to_string(&summary)?);
+    } else {
+        eprint!("{summary}");
+        eprintln!("results in {}", a.out.display());
+        if plotting {
+            eprintln!("plot in {}", a.plot_out.display());
+        }
+    }
+    Ok(())
+}

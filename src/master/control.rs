@@ -1,0 +1,289 @@
+//! The run loop: fixed macro steps (time is `t0 + n h`, halved on fmi2Discard and retried
+//! from the restored state), or error-controlled variable steps (the error is the change of
+//! the connected inputs over the step, relative to the tolerance; a PI controller picks the
+//! next step), with the stop conditions checked after every accepted step.
+
+use super::error::{MasterError, Result};
+use super::results::{RowSink, Summary};
+use super::simulation::{Attempt, Options, Simulation};
+use super::system::Wiring;
+use std::time::Instant;
+
+/// A progress bar that appears once a run has taken more than a second.
+struct Progress {
+    enabled: bool,
+    started: Instant,
+    bar: Option<indicatif::ProgressBar>,
+    t0_s: f64,
+    span_s: f64,
+    tick: u32,
+}
+
+impl Progress {
+    fn update(&mut self, t_s: f64) {
+        if !self.enabled {
+            return;
+        }
+        self.tick = self.tick.wrapping_add(1);
+        if self.tick % 256 != 0 {
+            return;
+        }
+        if self.bar.is_none() && self.started.elapsed().as_secs_f64() > 1.0 {
+            let bar = indicatif::ProgressBar::with_draw_target(
+                Some(1000),
+                indicatif::ProgressDrawTarget::stderr(),
+            );
+            if let Ok(style) = indicatif::ProgressStyle::with_template(
+                "{bar:40} {percent:>3}% t = {msg} s, {elapsed} elapsed, eta {eta}",
+            ) {
+                bar.set_style(style);
+            }
+            self.bar = Some(bar);
+        }
+        if let Some(b) = &self.bar {
+            b.set_position((1000.0 * (t_s - self.t0_s) / self.span_s).clamp(0.0, 1000.0) as u64);
+            b.set_message(format!("{t_s:.3}"));
+        }
+    }
+}
+
+impl Drop for Progress {
+    fn drop(&mut self) {
+        if let Some(b) = &self.bar {
+            b.finish_and_clear();
+        }
+    }
+}
+
+/// Loads nothing: runs `w` with `opts`, sending rows to `sink`. On failure every row up to
+/// the failure has been handed to the sink and `finish` called.
+pub fn run(w: &Wiring, opts: &Options, sink: &mut dyn RowSink) -> Result<Summary> {
+    let started = Instant::now();
+    let result = run_inner(w, opts, sink, started);
+    let fin = sink.finish();
+    let mut summary = result?;
+    fin?;
+    summary.wall_s = started.elapsed().as_secs_f64();
+    Ok(summary)
+}
+
+fn pick(a: Option<f64>, b: Option<f64>, c: Option<f64>) -> Option<f64> {
+    a.or(b).or(c)
+}
+
+fn run_inner(
+    w: &Wiring,
+    opts: &Options,
+    sink: &mut dyn RowSink,
+    started: Instant,
+) -> Result<Summary> {
+    let de = &w.ssp.default_experiment;
+    let first = w
+        .components
+        .first()
+        .map(|c| c.fmu.description.default_experiment)
+        .unwrap_or_default();
+    let t0 = pick(opts.start_time_s, de.start_time_s, Some(0.0)).unwrap_or(0.0);
+    let stop = pick(opts.stop_time_s, de.stop_time_s, first.stop_time_s).ok_or_else(|| {
+        MasterError::Setting("no stop time: give --stop-time or a DefaultExperiment".into())
+    })?;
+    let h = pick(opts.step_s, w.ssp.settings.step_size_s, first.step_size_s)
+        .unwrap_or((stop - t0) / 500.0);
+    if !(stop > t0 && h > 0.0 && h.is_finite()) {
+        return Err(MasterError::Setting(format!(
+            "need stop time > start time and a positive step (start {t0} s, stop {stop} s, step {h} s)"
+        )));
+    }
+    let tolerance = opts.tolerance.or(w.ssp.settings.variable_step_tolerance);
+    let mut sim = Simulation::new(w, opts)?;
+    if tolerance.is_some() && !sim.can_rollback {
+        return Err(MasterError::Setting(
+            "variable steps need every FMU to save and restore its state (canGetAndSetFMUstate)"
+                .into(),
+        ));
+    }
+    sink.columns(&sim.record_names)?;
+    sim.initialize(t0, Some(stop))?;
+    sink.row(t0, sim.fill_row())?;
+    let mut progress = Progress {
+        enabled: opts.progress,
+        started,
+        bar: None,
+        t0_s: t0,
+        span_s: stop - t0,
+        tick: 0,
+    };
+    let reason = if let Some(r) = sim.stop_reached() {
+        (t0, r)
+    } else if let Some(tol) = tolerance {
+        variable(&mut sim, opts, sink, &mut progress, t0, stop, h, tol)?
+    } else {
+        fixed(&mut sim, opts, sink, &mut progress, t0, stop, h)?
+    };
+    let mut s = std::mem::take(&mut sim.summary);
+    s.end_time_s = reason.0;
+    s.stop_reason = reason.1;
+    s.fmu_s = sim.fmu_times();
+    Ok(s)
+}
+
+/// Handles a Discard from component `c`: Ok(Some(reason)) when the FMU ended the simulation,
+/// Ok(None) after restoring for a retry.
+fn on_discard(sim: &mut Simulation<'_>, c: usize, t_s: f64) -> Result<Option<String>> {
+    sim.summary.rejections += 1;
+    if sim.inst[c].terminated() {
+        return Ok(Some(format!(
+            "{} ended the simulation (fmi2Terminated)",
+            sim.inst[c].name
+        )));
+    }
+    if !sim.can_rollback {
+        return Err(MasterError::StepFailed {
+            time_s: t_s,
+            reason: format!(
+                "{} returned fmi2Discard and not every FMU can restore its state, so the step cannot be retried{}",
+                sim.inst[c].name,
+                sim.inst[c].log_tail()
+            ),
+        });
+    }
+    sim.restore()?;
+    Ok(None)
+}
+
+fn accept(sim: &mut Simulation<'_>, sink: &mut dyn RowSink, t_s: f64) -> Result<Option<String>> {
+    sim.summary.steps += 1;
+    sink.row(t_s, sim.fill_row())?;
+    Ok(sim.stop_reached())
+}
+
+fn fixed(
+    sim: &mut Simulation<'_>,
+    opts: &Options,
+    sink: &mut dyn RowSink,
+    progress: &mut Progress,
+    t0: f64,
+    stop: f64,
+    h: f64,
+) -> Result<(f64, String)> {
+    // The last step is shortened to land on the stop time.
+    let n_total = ((stop - t0) / h - 1e-9).ceil().max(1.0) as u64;
+    let grid = |n: u64| {
+        if n >= n_total {
+            stop
+        } else {
+            t0 + n as f64 * h
+        }
+    };
+    for n in 0..n_total {
+        let (ta, tb) = (grid(n), grid(n + 1));
+        let (mut level, mut j) = (0u32, 0u64);
+        loop {
+            let sub = 1u64 << level;
+            let ts = ta + (tb - ta) * (j as f64 / sub as f64);
+            let te = if j + 1 == sub {
+                tb
+            } else {
+                ta + (tb - ta) * ((j + 1) as f64 / sub as f64)
+            };
+            if sim.can_rollback {
+                sim.save()?;
+            }
+            match sim.attempt(ts, te - ts)? {
+                Attempt::Done => {
+                    if let Some(r) = accept(sim, sink, te)? {
+                        return Ok((te, r));
+                    }
+                    j += 1;
+                    if j == sub {
+                        break;
+                    }
+                }
+                Attempt::Discarded(c) => {
+                    if let Some(r) = on_discard(sim, c, ts)? {
+                        return Ok((ts, r));
+                    }
+                    level += 1;
+                    j *= 2;
+                    if level > opts.max_halvings {
+                        return Err(MasterError::StepFailed {
+                            time_s: ts,
+                            reason: format!(
+                                "{} still returns fmi2Discard after {} halvings of the step",
+                                sim.inst[c].name, opts.max_halvings
+                            ),
+                        });
+                    }
+                }
+            }
+        }
+        progress.update(tb);
+    }
+    Ok((stop, "stop time reached".into()))
+}
+
+#[allow(clippy::too_many_arguments)]
+fn variable(
+    sim: &mut Simulation<'_>,
+    opts: &Options,
+    sink: &mut dyn RowSink,
+    progress: &mut Progress,
+    t0: f64,
+    stop: f64,
+    h0: f64,
+    tol: f64,
+) -> Result<(f64, String)> {
+    let h_min = opts.min_step_s.unwrap_or(h0 * 1e-6);
+    let h_max = opts.max_step_s.unwrap_or((stop - t0) / 10.0).max(h_min);
+    let (mut t, mut h, mut err_prev) = (t0, h0.clamp(h_min, h_max), 1.0f64);
+    let links = sim.ports.link_slots.clone();
+    while t < stop - 1e-12 * stop.abs().max(1.0) {
+        let h_try = h.min(stop - t);
+        sim.save()?;
+        match sim.attempt(t, h_try)? {
+            Attempt::Discarded(c) => {
+                if let Some(r) = on_discard(sim, c, t)? {
+                    return Ok((t, r));
+                }
+                h = h_try / 2.0;
+                if h < h_min {
+                    return Err(MasterError::StepFailed {
+                        time_s: t,
+                        reason: format!(
+                            "{} discards steps down to the minimum {h_min} s",
+                            sim.inst[c].name
+                        ),
+                    });
+                }
+            }
+            Attempt::Done => {
+                // The inputs were held at their values from t; their change over the step
+                // measures the coupling error of that zero-order hold.
+                let err = links
+                    .iter()
+                    .map(|&s| {
+                        let (new, old) = (sim.ports.values[s], sim.saved[s]);
+                        (new - old).abs() / (tol * (1.0 + new.abs()))
+                    })
+                    .fold(0.0, f64::max);
+                if err > 1.0 && h_try > h_min * (1.0 + 1e-9) {
+                    sim.summary.rejections += 1;
+                    sim.restore()?;
+                    h = (h_try * (0.9 / err.sqrt()).max(0.2)).max(h_min);
+                    continue;
+                }
+                t = if h_try == stop - t { stop } else { t + h_try };
+                if let Some(r) = accept(sim, sink, t)? {
+                    return Ok((t, r));
+                }
+                // PI controller for an error of order 1 in h (exponents 0.7/2 and 0.4/2).
+                let e = err.max(1e-10);
+                let fac = (0.9 * e.powf(-0.35) * err_prev.powf(0.2)).clamp(0.2, 2.0);
+                err_prev = err.max(1e-4);
+                h = (h_try * fac).clamp(h_min, h_max);
+                progress.update(t);
+            }
+        }
+    }
+    Ok((stop, "stop time reached".into()))
+}

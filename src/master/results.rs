@@ -1,0 +1,180 @@
+//! Results: a CSV that `fmpy.util.read_csv` reads (first column `time`, then
+//! `component.variable` columns, numbers only: booleans as 0 and 1), written row by row and
+//! flushed as it goes so that a failed run keeps every row up to the failure.
+
+use super::error::{MasterError, Result};
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::time::{Duration, Instant};
+
+/// Where the rows of a run go.
+pub trait RowSink {
+    /// Called once with the column names (without `time`).
+    fn columns(&mut self, names: &[String]) -> Result<()>;
+    /// One row at time `t_s`.
+    fn row(&mut self, t_s: f64, values: &[f64]) -> Result<()>;
+    /// Called at the end of a run, successful or not.
+    fn finish(&mut self) -> Result<()> {
+        Ok(())
+    }
+}
+
+/// Discards every row (benchmarks, sweeps with a summary only).
+pub struct NoRows;
+
+impl RowSink for NoRows {
+    fn columns(&mut self, _: &[String]) -> Result<()> {
+        Ok(())
+    }
+    fn row(&mut self, _: f64, _: &[f64]) -> Result<()> {
+        Ok(())
+    }
+}
+
+/// Keeps every row in memory.
+#[derive(Default)]
+pub struct Table {
+    /// Column names, `time` first.
+    pub names: Vec<String>,
+    /// Rows, time first.
+    pub rows: Vec<Vec<f64>>,
+}
+
+impl RowSink for Table {
+    fn columns(&mut self, names: &[String]) -> Result<()> {
+        self.names = std::iter::once("time".to_string())
+            .chain(names.iter().cloned())
+            .collect();
+        Ok(())
+    }
+    fn row(&mut self, t_s: f64, values: &[f64]) -> Result<()> {
+        self.rows
+            .push(std::iter::once(t_s).chain(values.iter().copied()).collect());
+        Ok(())
+    }
+}
+
+/// Writes a CSV file, flushing at least every `flush_every` and at the end.
+pub struct Csv {
+    path: PathBuf,
+    out: std::io::BufWriter<std::fs::File>,
+    last_flush: Instant,
+    flush_every: Duration,
+    line: String,
+}
+
+impl Csv {
+    /// Creates `path`.
+    pub fn create(path: &Path) -> Result<Self> {
+        let file = std::fs::File::create(path).map_err(|e| MasterError::io(path, e))?;
+        Ok(Self {
+            path: path.to_path_buf(),
+            out: std::io::BufWriter::new(file),
+            last_flush: Instant::now(),
+            flush_every: Duration::from_millis(100),
+            line: String::new(),
+        })
+    }
+
+    fn write_line(&mut self) -> Result<()> {
+        self.out
+            .write_all(self.line.as_bytes())
+            .map_err(|e| MasterError::io(&self.path, e))
+    }
+}
+
+impl RowSink for Csv {
+    fn columns(&mut self, names: &[String]) -> Result<()> {
+        self.line.clear();
+        self.line.push_str("time");
+        for n in names {
+            self.line.push(',');
+            self.line.push_str(n);
+        }
+        self.line.push('\n');
+        self.write_line()?;
+        self.finish()
+    }
+
+    fn row(&mut self, t_s: f64, values: &[f64]) -> Result<()> {
+        use std::fmt::Write as _;
+        self.line.clear();
+        // `{:?}` is the shortest text that reads back to the same f64.
+        let _ = write!(self.line, "{t_s:?}");
+        for v in values {
+            let _ = write!(self.line, ",{v:?}");
+        }
+        self.line.push('\n');
+        self.write_line()?;
+        if self.last_flush.elapsed() >= self.flush_every {
+            self.finish()?;
+        }
+        Ok(())
+    }
+
+    fn finish(&mut self) -> Result<()> {
+        self.last_flush = Instant::now();
+        self.out.flush().map_err(|e| MasterError::io(&self.path, e))
+    }
+}
+
+/// What a run did.
+#[derive(Clone, Debug, Default, serde::Serialize)]
+pub struct Summary {
+    /// Accepted macro steps.
+    pub steps: u64,
+    /// Rejected step attempts (Discard retries and error-control rejections).
+    pub rejections: u64,
+    /// Loop-solver evaluations.
+    pub loop_evaluations: u64,
+    /// Final simulation time (s).
+    pub end_time_s: f64,
+    /// Why the run stopped.
+    pub stop_reason: String,
+    /// Wall time of the whole run, loading excluded (s).
+    pub wall_s: f64,
+    /// Wall time spent inside each FMU's calls (s), when profiling.
+    pub fmu_s: Vec<(String, f64)>,
+}
+
+impl std::fmt::Display for Summary {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        writeln!(
+            f,
+            "stopped at t = {} s: {}",
+            self.end_time_s, self.stop_reason
+        )?;
+        writeln!(
+            f,
+            "{} steps, {} rejected, {} loop evaluations, wall time {:.3} s ({:.2} us/step)",
+            self.steps,
+            self.rejections,
+            self.loop_evaluations,
+            self.wall_s,
+            1e6 * self.wall_s / (self.steps.max(1) as f64)
+        )?;
+        for (name, s) in &self.fmu_s {
+            writeln!(f, "  {name}: {s:.3} s in FMU calls")?;
+        }
+        Ok(())
+    }
+}
+
+/// Sends every row to two sinks (a CSV and an in-memory table for plotting).
+pub struct Both<'a>(pub &'a mut dyn RowSink, pub &'a mut dyn RowSink);
+
+impl RowSink for Both<'_> {
+    fn columns(&mut self, names: &[String]) -> Result<()> {
+        self.0.columns(names)?;
+        self.1.columns(names)
+    }
+    fn row(&mut self, t_s: f64, values: &[f64]) -> Result<()> {
+        self.0.row(t_s, values)?;
+        self.1.row(t_s, values)
+    }
+    fn finish(&mut self) -> Result<()> {
+        let a = self.0.finish();
+        self.1.finish()?;
+        a
+    }
+}

@@ -1,0 +1,406 @@
+//! Running a system: initialization, Gauss-Seidel or Jacobi macro steps, propagation through
+//! feedthrough and loops at every communication point, rollback on fmi2Discard, and stop
+//! conditions. Variable steps live in [`super::control`].
+
+use super::error::{MasterError, Result};
+use super::graph::{self, Block, Plan};
+use super::instance::{Instance, Outcome};
+use super::loops::{LoopSettings, LoopSolve};
+use super::ports::Ports;
+use super::results::Summary;
+use super::ssp::Value;
+use super::stop::StopCondition;
+use super::system::{VarRef, Wiring};
+use crate::fmi2::ffi::{fmi2FMUstate, fmi2Warning};
+use rayon::prelude::*;
+use std::time::{Duration, Instant};
+
+/// The coupling algorithm.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Algorithm {
+    /// Components step one after the other, each with the newest outputs of those before it.
+    GaussSeidel,
+    /// Every component steps from the same communication point.
+    Jacobi,
+}
+
+impl std::str::FromStr for Algorithm {
+    type Err = MasterError;
+    fn from_str(s: &str) -> Result<Self> {
+        match s.to_ascii_lowercase().replace('_', "-").as_str() {
+            "gauss-seidel" | "gs" => Ok(Self::GaussSeidel),
+            "jacobi" => Ok(Self::Jacobi),
+            _ => Err(MasterError::Setting(format!(
+                "unknown algorithm `{s}` (gauss-seidel or jacobi)"
+            ))),
+        }
+    }
+}
+
+/// How to run a system; `None` fields come from the system file, then the FMUs' defaults.
+#[derive(Clone, Debug)]
+pub struct Options {
+    /// Start time (s).
+    pub start_time_s: Option<f64>,
+    /// Stop time (s).
+    pub stop_time_s: Option<f64>,
+    /// Macro step (s); the initial step with variable steps.
+    pub step_s: Option<f64>,
+    /// Coupling.
+    pub algorithm: Option<Algorithm>,
+    /// Jacobi: step the FMUs on parallel threads.
+    pub parallel: bool,
+    /// Error-controlled variable steps with this tolerance.
+    pub tolerance: Option<f64>,
+    /// Smallest step (s) for variable steps and Discard retries.
+    pub min_step_s: Option<f64>,
+    /// Largest variable step (s).
+    pub max_step_s: Option<f64>,
+    /// Variables to record (`component.variable`); empty: every output.
+    pub record: Vec<String>,
+    /// Stop conditions (`comp.var` or `comp.var < x`).
+    pub stop_when: Vec<String>,
+    /// Save FMU states before each step, so that a Discard can be retried.
+    pub rollback: bool,
+    /// Measure the time spent in each FMU.
+    pub profile: bool,
+    /// Show a progress bar on stderr for runs longer than a second.
+    pub progress: bool,
+    /// Algebraic-loop solver settings.
+    pub loops: LoopSettings,
+    /// How many times a step may be halved after fmi2Discard.
+    pub max_halvings: u32,
+}
+
+impl Default for Options {
+    fn default() -> Self {
+        Self {
+            start_time_s: None,
+            stop_time_s: None,
+            step_s: None,
+            algorithm: None,
+            parallel: false,
+            tolerance: None,
+            min_step_s: None,
+            max_step_s: None,
+            record: Vec::new(),
+            stop_when: Vec::new(),
+            rollback: true,
+            profile: false,
+            progress: false,
+            loops: LoopSettings::default(),
+            max_halvings: 12,
+        }
+    }
+}
+
+/// What one step attempt did.
+pub(crate) enum Attempt {
+    /// Every FMU completed the step.
+    Done,
+    /// This component returned fmi2Discard.
+    Discarded(usize),
+}
+
+/// A system being simulated.
+pub struct Simulation<'w> {
+    pub(crate) w: &'w Wiring,
+    pub(crate) inst: Vec<Instance>,
+    pub(crate) ports: Ports,
+    pub(crate) plan: Plan,
+    pub(crate) algorithm: Algorithm,
+    parallel: bool,
+    loops: LoopSettings,
+    states: Vec<fmi2FMUstate>,
+    pub(crate) saved: Vec<f64>,
+    pub(crate) can_rollback: bool,
+    record: Vec<usize>,
+    /// Names of the recorded columns.
+    pub record_names: Vec<String>,
+    stops: Vec<(StopCondition, usize)>,
+    fmu_time: Option<Vec<Duration>>,
+    pub(crate) summary: Summary,
+    pub(crate) row: Vec<f64>,
+    initialized: bool,
+}
+
+impl<'w> Simulation<'w> {
+    /// Instantiates every component of `w`.
+    pub fn new(w: &'w Wiring, opts: &Options) -> Result<Self> {
+        let mut inst = Vec::new();
+        for c in &w.components {
+            inst.push(Instance::new(c.fmu.clone(), &c.name, fmi2Warning)?);
+        }
+        let record: Vec<VarRef> = if opts.record.is_empty() {
+            w.outputs()
+        } else {
+            opts.record
+                .iter()
+                .map(|n| {
+                    w.lookup(n).ok_or_else(|| {
+                        MasterError::Setting(format!("no variable `{n}` to record in the system"))
+                    })
+                })
+                .collect::<Result<_>>()?
+        };
+        let stops = opts
+            .stop_when
+            .iter()
+            .map(|s| StopCondition::parse(w, s))
+            .collect::<Result<Vec<_>>>()?;
+        let read: Vec<VarRef> = record
+            .iter()
+            .copied()
+            .chain(stops.iter().map(|s| s.var))
+            .collect();
+        let ports = Ports::new(w, &read);
+        let algorithm = opts
+            .algorithm
+            .or(w
+                .ssp
+                .settings
+                .algorithm
+                .as_deref()
+                .map(str::parse)
+                .transpose()?)
+            .unwrap_or(Algorithm::GaussSeidel);
+        let can_rollback = opts.rollback && inst.iter().all(Instance::can_save_state);
+        let n = inst.len();
+        Ok(Self {
+            w,
+            plan: graph::plan(w),
+            algorithm,
+            parallel: opts.parallel,
+            loops: opts.loops,
+            states: vec![std::ptr::null_mut(); n],
+            saved: ports.values.clone(),
+            can_rollback,
+            record_names: record.iter().map(|&r| w.name(r)).collect(),
+            record: record.iter().map(|r| ports.slot_of[r]).collect(),
+            stops: stops
+                .into_iter()
+                .map(|s| {
+                    let k = ports.slot_of[&s.var];
+                    (s, k)
+                })
+                .collect(),
+            row: vec![0.0; record.len()],
+            ports,
+            inst,
+            fmu_time: opts.profile.then(|| vec![Duration::ZERO; n]),
+            summary: Summary::default(),
+            initialized: false,
+        })
+    }
+
+    #[inline]
+    fn timed<T>(
+        &mut self,
+        c: usize,
+        f: impl FnOnce(&mut Ports, &mut Instance) -> Result<T>,
+    ) -> Result<T> {
+        match &mut self.fmu_time {
+            None => f(&mut self.ports, &mut self.inst[c]),
+            Some(acc) => {
+                let t0 = Instant::now();
+                let r = f(&mut self.ports, &mut self.inst[c]);
+                acc[c] += t0.elapsed();
+                r
+            }
+        }
+    }
+
+    fn apply(inst: &mut Instance, w: &Wiring, r: VarRef, v: &Value) -> Result<()> {
+        let vr = [w.variable(r).vr];
+        match v {
+            Value::Real(x) => inst.set_real(&vr, &[*x]),
+            Value::Integer(i) => inst.set_integer(&vr, &[*i as i32]),
+            Value::Boolean(b) => inst.set_boolean(&vr, &[*b as i32]),
+            Value::String(_) => Err(MasterError::Setting(format!(
+                "{}: String parameters are not supported",
+                w.name(r)
+            ))),
+        }
+    }
+
+    /// Initialization: setup, parameters, initialization mode, propagation in dependency
+    /// order (loops solved), exit, and propagation again.
+    pub fn initialize(&mut self, t0_s: f64, stop_s: Option<f64>) -> Result<()> {
+        for i in &mut self.inst {
+            i.time_s = t0_s;
+            i.setup_experiment(None, t0_s, stop_s)?;
+        }
+        for (r, v) in &self.w.parameters {
+            Self::apply(&mut self.inst[r.comp], self.w, *r, v)?;
+        }
+        for i in &mut self.inst {
+            i.enter_initialization_mode()?;
+        }
+        self.initialized = true;
+        for k in 0..self.inst.len() {
+            let c = self.plan.gauss_seidel[k];
+            self.timed(c, |p, i| p.get_outputs(c, i))?;
+        }
+        for k in 0..self.inst.len() {
+            let c = self.plan.gauss_seidel[k];
+            self.timed(c, |p, i| {
+                p.set_inputs(c, i)?;
+                p.get_outputs(c, i)
+            })?;
+        }
+        self.propagate(t0_s)?;
+        for i in &mut self.inst {
+            i.exit_initialization_mode()?;
+        }
+        for c in 0..self.inst.len() {
+            self.timed(c, |p, i| p.get_outputs(c, i))?;
+        }
+        self.propagate(t0_s)
+    }
+
+    /// Brings every feedthrough output and loop to consistency at time `t_s`.
+    pub(crate) fn propagate(&mut self, t_s: f64) -> Result<()> {
+        for b in 0..self.plan.propagation.len() {
+            match &self.plan.propagation[b] {
+                Block::Update(c) => {
+                    let c = *c;
+                    self.timed(c, |p, i| {
+                        p.set_inputs(c, i)?;
+                        p.get_outputs(c, i)
+                    })?;
+                }
+                Block::Loop {
+                    components,
+                    links,
+                    names,
+                } => {
+                    let solve = LoopSolve {
+                        w: self.w,
+                        comps: components,
+                        links,
+                        names,
+                    };
+                    let n = solve.solve(&mut self.ports, &mut self.inst, &self.loops, t_s)?;
+                    self.summary.loop_evaluations += n as u64;
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// One macro step attempt from `t_s` over `h_s`, propagation included.
+    pub(crate) fn attempt(&mut self, t_s: f64, h_s: f64) -> Result<Attempt> {
+        let n = self.inst.len();
+        match self.algorithm {
+            Algorithm::GaussSeidel => {
+                for k in 0..n {
+                    let c = self.plan.gauss_seidel[k];
+                    let out = self.timed(c, |p, i| {
+                        p.set_inputs(c, i)?;
+                        let o = i.do_step(t_s, h_s)?;
+                        if o == Outcome::Ok {
+                            p.get_outputs(c, i)?;
+                        }
+                        Ok(o)
+                    })?;
+                    if out == Outcome::Discard {
+                        return Ok(Attempt::Discarded(c));
+                    }
+                }
+            }
+            Algorithm::Jacobi => {
+                for c in 0..n {
+                    self.timed(c, |p, i| p.set_inputs(c, i))?;
+                }
+                let outcomes: Vec<Result<Outcome>> = if self.parallel {
+                    self.inst
+                        .par_iter_mut()
+                        .map(|i| i.do_step(t_s, h_s))
+                        .collect()
+                } else {
+                    (0..n)
+                        .map(|c| self.timed(c, |_, i| i.do_step(t_s, h_s)))
+                        .collect()
+                };
+                let mut discarded = None;
+                for (c, o) in outcomes.into_iter().enumerate() {
+                    if o? == Outcome::Discard && discarded.is_none() {
+                        discarded = Some(c);
+                    }
+                }
+                if let Some(c) = discarded {
+                    return Ok(Attempt::Discarded(c));
+                }
+                for c in 0..n {
+                    self.timed(c, |p, i| p.get_outputs(c, i))?;
+                }
+            }
+        }
+        self.propagate(t_s + h_s)?;
+        Ok(Attempt::Done)
+    }
+
+    /// Saves every FMU state and the slots.
+    pub(crate) fn save(&mut self) -> Result<()> {
+        for (i, s) in self.inst.iter_mut().zip(&mut self.states) {
+            i.save_state(s)?;
+        }
+        self.saved.copy_from_slice(&self.ports.values);
+        Ok(())
+    }
+
+    /// Restores what [`Self::save`] saved.
+    pub(crate) fn restore(&mut self) -> Result<()> {
+        for (i, s) in self.inst.iter_mut().zip(&self.states) {
+            i.restore_state(*s)?;
+        }
+        self.ports.values.copy_from_slice(&self.saved);
+        Ok(())
+    }
+
+    /// The current recorded values.
+    pub(crate) fn fill_row(&mut self) -> &[f64] {
+        for (r, &s) in self.row.iter_mut().zip(&self.record) {
+            *r = self.ports.values[s];
+        }
+        &self.row
+    }
+
+    /// The first stop condition that holds, if any.
+    pub(crate) fn stop_reached(&self) -> Option<String> {
+        self.stops
+            .iter()
+            .find(|(c, s)| c.holds(self.ports.values[*s]))
+            .map(|(c, _)| format!("stop condition `{}` holds", c.text))
+    }
+
+    /// The value of `component.variable` if the master reads it.
+    pub fn value(&self, name: &str) -> Option<f64> {
+        let r = self.w.lookup(name)?;
+        self.ports.slot_of.get(&r).map(|&s| self.ports.values[s])
+    }
+
+    /// Time spent in each FMU, when profiling.
+    pub(crate) fn fmu_times(&self) -> Vec<(String, f64)> {
+        match &self.fmu_time {
+            None => Vec::new(),
+            Some(t) => self
+                .inst
+                .iter()
+                .zip(t)
+                .map(|(i, d)| (i.name.clone(), d.as_secs_f64()))
+                .collect(),
+        }
+    }
+}
+
+impl Drop for Simulation<'_> {
+    fn drop(&mut self) {
+        for (i, s) in self.inst.iter_mut().zip(&mut self.states) {
+            i.free_state(s);
+            if self.initialized && !i.errored && !i.fatal {
+                let _ = i.terminate();
+            }
+        }
+    }
+}

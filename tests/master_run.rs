@@ -1,0 +1,243 @@
+//! Running systems of test FMUs in the master: algorithms, loops, rollback, stop conditions.
+
+mod master_support;
+
+use arcc::master::results::{Csv, Table};
+use arcc::master::{self, Algorithm, Options, Wiring};
+use master_support::*;
+
+fn run_table(ssd: &std::path::Path, opts: &Options) -> (master::results::Summary, Table) {
+    let w = Wiring::load(ssd, &[]).unwrap();
+    let mut t = Table::default();
+    let s = master::run(&w, opts, &mut t).unwrap();
+    (s, t)
+}
+
+fn col(t: &Table, name: &str) -> usize {
+    t.names
+        .iter()
+        .position(|n| n == name)
+        .unwrap_or_else(|| panic!("no column {name} in {:?}", t.names))
+}
+
+/// `x' = k` with the integrator exact for held inputs: x(t) = k t exactly at every point.
+#[test]
+fn val_integrator_of_constant_gain_is_linear() {
+    let d = scratch("linear");
+    let ssd = write_ssd(
+        &d,
+        &[
+            Comp("src", fmu("mt_gain"), &[("k", 0.0), ("b", 2.5)]),
+            Comp("int", fmu("mt_integrator"), &[]),
+        ],
+        &[("src.y", "int.u")],
+        1.0,
+        0.1,
+    );
+    for alg in [Algorithm::GaussSeidel, Algorithm::Jacobi] {
+        let opts = Options {
+            algorithm: Some(alg),
+            ..Options::default()
+        };
+        let (s, t) = run_table(&ssd, &opts);
+        assert_eq!(s.steps, 10);
+        let c = col(&t, "int.x");
+        for r in &t.rows {
+            // Exact arithmetic up to rounding of t = n h: 1e-12 relative.
+            assert!(
+                (r[c] - 2.5 * r[0]).abs() <= 1e-12 * (1.0 + r[0]),
+                "{alg:?} t={} x={}",
+                r[0],
+                r[c]
+            );
+        }
+        assert!((t.rows.last().unwrap()[0] - 1.0).abs() < 1e-15);
+    }
+}
+
+/// Two feedthrough gains in a loop, y1 = u1 + 1, y2 = 0.5 u2, u1 = y2, u2 = y1 (loop gain
+/// 0.5): the analytic solution is y1 = 1 / (1 - 0.5) = 2, y2 = 1, at init and every step.
+#[test]
+fn val_algebraic_loop_converges_to_analytic_solution() {
+    let d = scratch("loop");
+    let ssd = write_ssd(
+        &d,
+        &[
+            Comp("a", fmu("mt_gain"), &[("k", 1.0), ("b", 1.0)]),
+            Comp("b", fmu("mt_gain"), &[("k", 0.5)]),
+        ],
+        &[("a.y", "b.u"), ("b.y", "a.u")],
+        1.0,
+        0.25,
+    );
+    for alg in [Algorithm::GaussSeidel, Algorithm::Jacobi] {
+        let (s, t) = run_table(
+            &ssd,
+            &Options {
+                algorithm: Some(alg),
+                ..Options::default()
+            },
+        );
+        assert!(s.loop_evaluations > 0);
+        let (ca, cb) = (col(&t, "a.y"), col(&t, "b.y"));
+        assert_eq!(t.rows.len(), 5);
+        for r in &t.rows {
+            // The solver's tolerance is 1e-12 relative; 1e-10 leaves room for the last update.
+            assert!(
+                (r[ca] - 2.0).abs() < 1e-10 && (r[cb] - 1.0).abs() < 1e-10,
+                "{alg:?} {r:?}"
+            );
+        }
+    }
+}
+
+/// A loop gain above one (2) makes the fixed point diverge; Newton solves the linear loop
+/// exactly: y1 = 1 / (1 - 2) = -1.
+#[test]
+fn val_newton_solves_loop_where_fixed_point_diverges() {
+    let d = scratch("newton");
+    let ssd = write_ssd(
+        &d,
+        &[
+            Comp("a", fmu("mt_gain"), &[("k", 1.0), ("b", 1.0)]),
+            Comp("b", fmu("mt_gain"), &[("k", 2.0)]),
+        ],
+        &[("a.y", "b.u"), ("b.y", "a.u")],
+        0.5,
+        0.25,
+    );
+    let (_, t) = run_table(&ssd, &Options::default());
+    let ca = col(&t, "a.y");
+    for r in &t.rows {
+        // Newton on a linear loop with a finite-difference Jacobian: 1e-8 absolute.
+        assert!((r[ca] + 1.0).abs() < 1e-8, "{r:?}");
+    }
+}
+
+/// The faulty FMU discards steps above 0.03 s; the master halves 0.1 s steps twice (0.025 s),
+/// restores and retries, and the integral of u = 1 is still exact at the end.
+#[test]
+fn regress_discard_is_retried_with_smaller_steps() {
+    let d = scratch("discard");
+    let ssd = write_ssd(
+        &d,
+        &[Comp("f", fmu("mt_faulty"), &[("max_step_s", 0.03)])],
+        &[],
+        1.0,
+        0.1,
+    );
+    let (s, t) = run_table(&ssd, &Options::default());
+    assert_eq!(s.stop_reason, "stop time reached");
+    // Each 0.1 s grid step: two rejections (0.1, 0.05), then four 0.025 s sub-steps.
+    assert_eq!(s.rejections, 20);
+    assert_eq!(s.steps, 40);
+    let last = t.rows.last().unwrap();
+    assert!((last[0] - 1.0).abs() < 1e-12);
+    assert!((last[col(&t, "f.x")] - 1.0).abs() < 1e-12);
+    assert_eq!(last[col(&t, "f.steps")], 40.0);
+}
+
+/// fmi2Error at t = 0.5 s stops the run with the FMU's message, and the CSV keeps every row
+/// before it.
+#[test]
+fn fmi2error_mid_run_stops_cleanly_and_keeps_csv() {
+    let d = scratch("error");
+    let ssd = write_ssd(
+        &d,
+        &[Comp("f", fmu("mt_faulty"), &[("error_time_s", 0.5)])],
+        &[],
+        1.0,
+        0.1,
+    );
+    let w = Wiring::load(&ssd, &[]).unwrap();
+    let out = d.join("out.csv");
+    let mut csv = Csv::create(&out).unwrap();
+    let err = master::run(&w, &Options::default(), &mut csv)
+        .unwrap_err()
+        .to_string();
+    drop(csv);
+    assert!(
+        err.contains("f: fmi2DoStep returned fmi2Error at t = 0.4"),
+        "{err}"
+    );
+    assert!(
+        err.contains("planned failure at error_time_s = 0.5"),
+        "{err}"
+    );
+    let (names, rows) = read_csv(&out);
+    assert_eq!(names, ["time", "f.x", "f.steps"]);
+    assert_eq!(rows.len(), 5, "rows at 0, 0.1, ..., 0.4");
+    assert!((rows[4][1] - 0.4).abs() < 1e-12);
+}
+
+/// Stop conditions: a threshold on a variable and a Boolean output.
+#[test]
+fn regress_rocket_stops_on_impact_and_burnout() {
+    let d = scratch("rocket");
+    let ssd = write_ssd(
+        &d,
+        &[
+            Comp("engine", fmu("mt_rocket"), &[]),
+            Comp("body", fmu("mt_point_mass"), &[("mass0_kg", 1000.0)]),
+        ],
+        &[
+            ("engine.thrust_n", "body.force_n"),
+            ("engine.propellant_flow_kg_s", "body.propellant_flow_kg_s"),
+        ],
+        500.0,
+        0.1,
+    );
+    let opts = Options {
+        stop_when: vec!["body.altitude_m < 0".into()],
+        ..Options::default()
+    };
+    let (s, t) = run_table(&ssd, &opts);
+    assert!(
+        s.stop_reason.contains("body.altitude_m < 0"),
+        "{}",
+        s.stop_reason
+    );
+    let last = t.rows.last().unwrap();
+    assert!(last[col(&t, "body.altitude_m")] < 0.0);
+    // Burn 50 s at 20 kN from 1000 kg losing 8 kg/s; the flight lasts well over 100 s.
+    assert!(
+        s.end_time_s > 100.0 && s.end_time_s < 500.0,
+        "{}",
+        s.end_time_s
+    );
+    let opts = Options {
+        stop_when: vec!["engine.burnout".into()],
+        ..Options::default()
+    };
+    let (s, _) = run_table(&ssd, &opts);
+    // 400 kg at 8 kg/s lasts 50 s.
+    assert!((s.end_time_s - 50.0).abs() < 1e-9, "{}", s.end_time_s);
+}
+
+/// Variable steps: the rocket flight at a loose tolerance takes fewer steps than fixed 0.1 s
+/// steps and ends at the stop time with every rejection restored.
+#[test]
+fn regress_variable_steps_adapt() {
+    let d = scratch("variable");
+    let ssd = write_ssd(
+        &d,
+        &[
+            Comp("engine", fmu("mt_rocket"), &[]),
+            Comp("body", fmu("mt_point_mass"), &[]),
+        ],
+        &[
+            ("engine.thrust_n", "body.force_n"),
+            ("engine.propellant_flow_kg_s", "body.propellant_flow_kg_s"),
+        ],
+        100.0,
+        0.1,
+    );
+    let opts = Options {
+        tolerance: Some(1e-3),
+        ..Options::default()
+    };
+    let (s, t) = run_table(&ssd, &opts);
+    assert_eq!(s.stop_reason, "stop time reached");
+    assert!((t.rows.last().unwrap()[0] - 100.0).abs() < 1e-9);
+    assert!(s.steps < 1000, "{} steps", s.steps);
+}
