@@ -106,8 +106,11 @@ pub fn model_description<M: Model>() -> String {
         .collect();
     used.sort_unstable();
     used.dedup();
-    let _ = writeln!(x, "  <UnitDefinitions>");
-    for u in used {
+    // The schema requires at least one Unit inside UnitDefinitions: omit it when empty.
+    if !used.is_empty() {
+        let _ = writeln!(x, "  <UnitDefinitions>");
+    }
+    for u in &used {
         let b = units::base_unit(u).unwrap_or_else(|| panic!("unit `{u}` is not in units::UNITS"));
         let mut attrs = String::new();
         for (name, e) in units::EXPONENT_NAMES.iter().zip(b.exponents) {
@@ -121,7 +124,9 @@ pub fn model_description<M: Model>() -> String {
             esc(u)
         );
     }
-    let _ = writeln!(x, "  </UnitDefinitions>");
+    if !used.is_empty() {
+        let _ = writeln!(x, "  </UnitDefinitions>");
+    }
     let _ = writeln!(x, "  <LogCategories>");
     for (name, d) in LOG_CATEGORIES {
         let _ = writeln!(

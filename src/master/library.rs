@@ -83,7 +83,10 @@ impl Library {
             unsafe { libloading::Library::new(so) }.map_err(|e| MasterError::LoadLibrary {
                 path: fmu.to_path_buf(),
                 library: rel.to_string(),
-                reason: e.to_string(),
+                reason: match std::error::Error::source(&e) {
+                    Some(cause) => format!("{e}: {cause}"),
+                    None => e.to_string(),
+                },
             })?;
         let missing = |symbol: &str| MasterError::MissingSymbol {
             path: fmu.to_path_buf(),
