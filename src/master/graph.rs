@@ -90,6 +90,9 @@ pub struct Plan {
     pub propagation: Vec<Block>,
     /// Gauss-Seidel stepping order of the components.
     pub gauss_seidel: Vec<usize>,
+    /// The propagation blocks still needed after a Gauss-Seidel sweep: a component whose
+    /// sources all stepped before it (and were not updated afterwards) is already consistent.
+    pub propagation_after_gs: Vec<Block>,
 }
 
 /// Derives the plan of `w`.
@@ -154,9 +157,12 @@ pub fn plan(w: &Wiring) -> Plan {
             }
         }
     }
+    let gauss_seidel = gauss_seidel_order(w);
+    let propagation_after_gs = after_gauss_seidel(w, &propagation, &gauss_seidel);
     Plan {
         propagation,
-        gauss_seidel: gauss_seidel_order(w),
+        gauss_seidel,
+        propagation_after_gs,
     }
 }
 
@@ -184,4 +190,36 @@ fn gauss_seidel_order(w: &Wiring) -> Vec<usize> {
         order.extend(scc);
     }
     order
+}
+
+/// The blocks of `propagation` still needed after a Gauss-Seidel sweep in `order`.
+fn after_gauss_seidel(w: &Wiring, propagation: &[Block], order: &[usize]) -> Vec<Block> {
+    let mut pos = vec![0; w.components.len()];
+    for (k, &c) in order.iter().enumerate() {
+        pos[c] = k;
+    }
+    let mut updated = vec![false; w.components.len()];
+    let mut out = Vec::new();
+    for b in propagation {
+        match b {
+            Block::Update(c) => {
+                let stale = w
+                    .links
+                    .iter()
+                    .filter(|l| l.to.comp == *c)
+                    .any(|l| pos[l.from.comp] >= pos[*c] || updated[l.from.comp]);
+                if stale {
+                    updated[*c] = true;
+                    out.push(b.clone());
+                }
+            }
+            Block::Loop { components, .. } => {
+                for &c in components {
+                    updated[c] = true;
+                }
+                out.push(b.clone());
+            }
+        }
+    }
+    out
 }

@@ -107,7 +107,7 @@ pub struct Simulation<'w> {
     pub(crate) w: &'w Wiring,
     pub(crate) inst: Vec<Instance>,
     pub(crate) ports: Ports,
-    pub(crate) plan: Plan,
+    pub(crate) plan: std::sync::Arc<Plan>,
     pub(crate) algorithm: Algorithm,
     parallel: bool,
     loops: LoopSettings,
@@ -168,7 +168,7 @@ impl<'w> Simulation<'w> {
         let n = inst.len();
         Ok(Self {
             w,
-            plan: graph::plan(w),
+            plan: std::sync::Arc::new(graph::plan(w)),
             algorithm,
             parallel: opts.parallel,
             loops: opts.loops,
@@ -260,8 +260,19 @@ impl<'w> Simulation<'w> {
 
     /// Brings every feedthrough output and loop to consistency at time `t_s`.
     pub(crate) fn propagate(&mut self, t_s: f64) -> Result<()> {
-        for b in 0..self.plan.propagation.len() {
-            match &self.plan.propagation[b] {
+        self.propagate_blocks(t_s, false)
+    }
+
+    /// Propagation over the full plan, or over what a Gauss-Seidel sweep left stale.
+    fn propagate_blocks(&mut self, t_s: f64, after_gs: bool) -> Result<()> {
+        let plan = self.plan.clone();
+        let blocks = if after_gs {
+            &plan.propagation_after_gs
+        } else {
+            &plan.propagation
+        };
+        for block in blocks {
+            match block {
                 Block::Update(c) => {
                     let c = *c;
                     self.timed(c, |p, i| {
@@ -336,7 +347,7 @@ impl<'w> Simulation<'w> {
                 }
             }
         }
-        self.propagate(t_s + h_s)?;
+        self.propagate_blocks(t_s + h_s, self.algorithm == Algorithm::GaussSeidel)?;
         Ok(Attempt::Done)
     }
 

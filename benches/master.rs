@@ -1,0 +1,175 @@
+//! Cost per macro step of the master on four light FMUs in a chain (integrator -> gain ->
+//! gain -> integrator, the test FMUs of tests/fmus), against the same equations called
+//! directly in Rust and the same FMU calls written out by hand; then the peers (an fmpy
+//! FMU2Slave loop, libcosim on one core, an fmucontainer FMU) on the same FMUs in the same run.
+//!
+//! `cargo bench --bench master` (set ARCC_BENCH_STEPS to change the 200000 steps per run).
+
+#[path = "../tests/master_support/mod.rs"]
+mod master_support;
+
+use arcc::master::instance::Instance;
+use arcc::master::results::NoRows;
+use arcc::master::{self, Algorithm, Options, Wiring};
+use master_support::*;
+use std::hint::black_box;
+use std::time::Instant;
+
+const H_S: f64 = 1e-3;
+
+fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(|a, b| a.total_cmp(b));
+    v[v.len() / 2]
+}
+
+/// ns per step of `f(steps)`, the median of five runs.
+fn measure(steps: u64, mut f: impl FnMut(u64)) -> f64 {
+    f(steps / 10);
+    median(
+        (0..5)
+            .map(|_| {
+                let t = Instant::now();
+                f(steps);
+                1e9 * t.elapsed().as_secs_f64() / steps as f64
+            })
+            .collect(),
+    )
+}
+
+/// The four models' equations, called directly.
+fn direct(steps: u64) {
+    let (mut x1, mut x2, k1, k2) = (0.0f64, 0.0f64, black_box(0.5), black_box(2.0));
+    for _ in 0..steps {
+        x1 += black_box(1.0) * H_S;
+        let y1 = k1 * x1;
+        let y2 = k2 * y1;
+        x2 += y2 * H_S;
+    }
+    black_box((x1, x2));
+}
+
+fn main() {
+    let steps: u64 = std::env::var("ARCC_BENCH_STEPS")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(200_000);
+    let d = scratch("bench");
+    let ssd = write_ssd(
+        &d,
+        &[
+            Comp("i1", fmu("mt_integrator"), &[]),
+            Comp("g1", fmu("mt_gain"), &[("k", 0.5)]),
+            Comp("g2", fmu("mt_gain"), &[("k", 2.0)]),
+            Comp("i2", fmu("mt_integrator"), &[]),
+        ],
+        &[("i1.x", "g1.u"), ("g1.y", "g2.u"), ("g2.y", "i2.u")],
+        1.0,
+        H_S,
+    );
+    let w = Wiring::load(&ssd, &["i1.u=1".into()]).unwrap();
+    let direct_ns = measure(steps, direct);
+
+    // The FMI calls of one Gauss-Seidel sweep, by hand, through the master's Instance wrapper.
+    let mut inst: Vec<Instance> = w
+        .components
+        .iter()
+        .map(|c| Instance::new(c.fmu.clone(), &c.name, 1).unwrap())
+        .collect();
+    for i in &mut inst {
+        i.setup_experiment(None, 0.0, None).unwrap();
+        i.enter_initialization_mode().unwrap();
+        i.exit_initialization_mode().unwrap();
+    }
+    let vr = |c: usize, n: &str| {
+        w.components[c]
+            .fmu
+            .description
+            .variable(n)
+            .map(|(_, v)| v.vr)
+            .unwrap()
+    };
+    let (x, u, y) = (vr(0, "x"), vr(1, "u"), vr(1, "y"));
+    let mut t_step = 0u64;
+    let by_hand_ns = measure(steps, |n| {
+        let mut v = [0.0];
+        for _ in 0..n {
+            let t = t_step as f64 * H_S;
+            t_step += 1;
+            inst[0].set_real(&[u], &[1.0]).unwrap();
+            inst[0].do_step(t, H_S).unwrap();
+            inst[0].get_real(&[x], &mut v).unwrap();
+            for (c, out) in [(1, y), (2, y)] {
+                inst[c].set_real(&[u], &v.clone()).unwrap();
+                inst[c].do_step(t, H_S).unwrap();
+                inst[c].get_real(&[out], &mut v).unwrap();
+            }
+            inst[3].set_real(&[u], &v.clone()).unwrap();
+            inst[3].do_step(t, H_S).unwrap();
+            inst[3].get_real(&[x], &mut v).unwrap();
+        }
+    });
+    drop(inst);
+
+    let w = &w;
+    let run = |alg: Algorithm, rollback: bool| {
+        move |n: u64| {
+            let opts = Options {
+                algorithm: Some(alg),
+                stop_time_s: Some(n as f64 * H_S),
+                step_s: Some(H_S),
+                rollback,
+                ..Options::default()
+            };
+            let s = master::run(w, &opts, &mut NoRows).unwrap();
+            assert_eq!(s.steps, n);
+        }
+    };
+    let gs_ns = measure(steps, run(Algorithm::GaussSeidel, false));
+    let jacobi_ns = measure(steps, run(Algorithm::Jacobi, false));
+    let gs_rollback_ns = measure(steps, run(Algorithm::GaussSeidel, true));
+
+    println!("Master, four-FMU chain, ns per macro step ({steps} steps, median of 5):");
+    println!("  equations called directly in Rust     {direct_ns:10.1}");
+    println!("  FMI calls by hand (no master)          {by_hand_ns:10.1}");
+    println!("  master, Gauss-Seidel                   {gs_ns:10.1}   (+{:.1} ns per FMU over direct, +{:.1} over FMI by hand)", (gs_ns - direct_ns) / 4.0, (gs_ns - by_hand_ns) / 4.0);
+    println!("  master, Jacobi                         {jacobi_ns:10.1}   (+{:.1} ns per FMU over direct)", (jacobi_ns - direct_ns) / 4.0);
+    println!("  master, Gauss-Seidel with rollback     {gs_rollback_ns:10.1}   (FMU states saved every step)");
+
+    let python = std::path::Path::new("/work/venv/bin/python");
+    let python = if python.is_file() {
+        python.to_path_buf()
+    } else {
+        "python3".into()
+    };
+    let peers = std::process::Command::new(python)
+        .arg(root().join("benches/master_peers.py"))
+        .arg(fmu_dir())
+        .arg((steps / 10).max(1000).to_string())
+        .stderr(std::process::Stdio::null())
+        .output();
+    match peers {
+        Ok(o) if o.status.success() => {
+            let text = String::from_utf8_lossy(&o.stdout);
+            let line = text.lines().last().unwrap_or("{}");
+            let v: serde_json::Value = serde_json::from_str(line).unwrap_or_default();
+            println!("Peers on the same FMUs, ns per macro step:");
+            let mut fastest = f64::INFINITY;
+            if let Some(ns) = v.get("fmpy_one_dostep_ns").and_then(|x| x.as_f64()) {
+                println!("  (one fmpy doStep on one trivial FMU: {ns:.1}, included in the fmucontainer figure)");
+            }
+            for key in ["fmpy_loop_ns", "libcosim_1core_ns", "fmucontainer_ns"] {
+                if let Some(ns) = v.get(key).and_then(|x| x.as_f64()) {
+                    fastest = fastest.min(ns);
+                    println!("  {key:<38} {ns:10.1}   ({:.1} x our Gauss-Seidel)", ns / gs_ns);
+                }
+            }
+            for (k, e) in v.as_object().into_iter().flatten().filter(|(k, _)| k.ends_with("_error")) {
+                println!("  {k}: {e}");
+            }
+            if fastest.is_finite() {
+                println!("  fastest peer / our Gauss-Seidel: {:.1}", fastest / gs_ns);
+            }
+        }
+        _ => println!("Peers not measured (benches/master_peers.py needs fmpy, libcosimpy, fmu-manipulation-toolbox)"),
+    }
+}
