@@ -525,3 +525,41 @@ impl ModelDescription {
             .map(|o| o.dependencies.as_deref())
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const XML: &str = r#"<?xml version="1.0"?>
+<fmiModelDescription xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" fmiVersion="2.0"
+  modelName="m" guid="{g}" odd="1">
+  <CoSimulation modelIdentifier="m" canGetAndSetFMUstate="true" extra="x"/>
+  <TypeDefinitions><SimpleType name="Force"><Real quantity="Force" unit="N"/></SimpleType></TypeDefinitions>
+  <VendorAnnotations><Tool name="t"><x/></Tool></VendorAnnotations>
+  <ModelVariables>
+    <!-- 1 --><ScalarVariable name="u" valueReference="0" causality="input"><Real declaredType="Force" start="1"/></ScalarVariable>
+    <ScalarVariable name="y" valueReference="1" causality="output"><Real/><Annotations/></ScalarVariable>
+    <ScalarVariable name="z" valueReference="2" causality="output"><Integer/></ScalarVariable>
+  </ModelVariables>
+  <ModelStructure><Outputs><Unknown index="2" dependencies="1"/><Unknown index="3" dependencies=""/></Outputs></ModelStructure>
+</fmiModelDescription>"#;
+
+    #[test]
+    fn tolerant_parse_reads_what_the_master_needs() {
+        let md = parse(XML, Path::new("m.xml")).unwrap();
+        assert_eq!(md.model_identifier, "m");
+        assert!(md.can_get_and_set_fmu_state);
+        assert_eq!(md.variables[0].unit.as_deref(), Some("N"));
+        assert_eq!(md.variables[2].kind, VarKind::Integer);
+        assert_eq!(md.output_dependencies(1), Some(Some(&[0][..])));
+        assert_eq!(md.output_dependencies(2), Some(Some(&[][..])));
+    }
+
+    #[test]
+    fn bad_index_and_missing_guid_are_malformed() {
+        let e = parse(&XML.replace(r#"index="2""#, r#"index="9""#), Path::new("m.xml")).unwrap_err();
+        assert!(e.to_string().contains("ModelStructure index `9` is not in 1..=3"), "{e}");
+        let e = parse(&XML.replace(r#"guid="{g}""#, ""), Path::new("m.xml")).unwrap_err();
+        assert!(e.to_string().contains("m.xml: malformed XML: no guid attribute"), "{e}");
+    }
+}

@@ -223,3 +223,19 @@ fn after_gauss_seidel(w: &Wiring, propagation: &[Block], order: &[usize]) -> Vec
     }
     out
 }
+
+#[cfg(test)]
+mod tests {
+    use super::tarjan;
+
+    #[test]
+    fn tarjan_finds_cycles_in_topological_order() {
+        // 0 -> 1 -> 2 -> 1, 2 -> 3; 4 alone.
+        let adj = vec![vec![1], vec![2], vec![1, 3], vec![], vec![]];
+        let sccs = tarjan(&adj);
+        let pos = |n: usize| sccs.iter().position(|s| s.contains(&n)).unwrap();
+        assert!(sccs.contains(&vec![1, 2]));
+        assert_eq!(sccs.len(), 4);
+        assert!(pos(0) < pos(1) && pos(1) < pos(3));
+    }
+}

@@ -108,7 +108,7 @@ impl Instance {
             fmi2OK | fmi2Warning => Ok(Outcome::Ok),
             fmi2Discard => Ok(Outcome::Discard),
             _ => {
-                if s == fmi2Fatal || s > fmi2Pending || s < 0 {
+                if s == fmi2Fatal || !(0..=fmi2Pending).contains(&s) {
                     self.fatal = true;
                 }
                 self.errored = true;
@@ -280,7 +280,7 @@ impl Instance {
     }
 
     /// fmi2GetFMUstate into `slot` (reusing a previous state there).
-    pub fn save_state(&mut self, slot: &mut fmi2FMUstate) -> Result<()> {
+    pub(crate) fn save_state(&mut self, slot: &mut fmi2FMUstate) -> Result<()> {
         let Some(f) = self.fmu.library.get_fmu_state else {
             return Err(MasterError::Setting(format!(
                 "{} cannot save its state",
@@ -293,7 +293,7 @@ impl Instance {
     }
 
     /// fmi2SetFMUstate.
-    pub fn restore_state(&mut self, state: fmi2FMUstate) -> Result<()> {
+    pub(crate) fn restore_state(&mut self, state: fmi2FMUstate) -> Result<()> {
         let Some(f) = self.fmu.library.set_fmu_state else {
             return Err(MasterError::Setting(format!(
                 "{} cannot restore its state",
@@ -306,7 +306,7 @@ impl Instance {
     }
 
     /// fmi2FreeFMUstate.
-    pub fn free_state(&mut self, slot: &mut fmi2FMUstate) {
+    pub(crate) fn free_state(&mut self, slot: &mut fmi2FMUstate) {
         if slot.is_null() || self.fatal {
             return;
         }

@@ -91,7 +91,7 @@ impl LogEnv {
     }
 
     /// The callback table for fmi2Instantiate.
-    pub fn callbacks(self: &Box<Self>) -> fmi2CallbackFunctions {
+    pub fn callbacks(&self) -> fmi2CallbackFunctions {
         // SAFETY: the C function has exactly the fmi2CallbackLogger signature.
         let logger: unsafe extern "C" fn(
             fmi2ComponentEnvironment,
@@ -106,7 +106,7 @@ impl LogEnv {
             allocate_memory: Some(alloc),
             free_memory: Some(free),
             step_finished: None,
-            component_environment: &**self as *const LogEnv as *mut c_void,
+            component_environment: self as *const LogEnv as *mut c_void,
         }
     }
 
