@@ -3,6 +3,7 @@
 
 use clap::{Parser, Subcommand};
 
+mod atmosphere;
 mod package;
 
 /// arcc-cosim: ARCC spaceplane ascent as FMI 2.0 co-simulation units.
@@ -19,11 +20,14 @@ pub struct Cli {
 pub enum Command {
     /// Build the FMU crates in release and write target/fmu/<id>.fmu.
     Package(package::Args),
+    /// The U.S. Standard Atmosphere 1976 at one geometric altitude.
+    Atmosphere(atmosphere::Args),
 }
 
 /// Runs one parsed command line.
 pub fn run(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
         Command::Package(a) => package::run(a),
+        Command::Atmosphere(a) => atmosphere::run(a),
     }
 }

@@ -1,0 +1,21 @@
+//! Errors of the atmosphere model.
+
+/// An altitude outside the model's range.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum AtmosphereError {
+    /// The altitude is not a number.
+    #[error("altitude_m is NaN: the atmosphere needs a finite geometric altitude")]
+    AltitudeNaN,
+    /// The altitude is below the standard's lower limit, -5 km.
+    #[error("altitude_m = {altitude_m} m is below the USSA 1976 lower limit of -5000 m")]
+    BelowRange {
+        /// The altitude given (m).
+        altitude_m: f64,
+    },
+    /// The altitude is above the standard's upper limit, 1000 km.
+    #[error("altitude_m = {altitude_m} m is above the USSA 1976 upper limit of 1000000 m")]
+    AboveRange {
+        /// The altitude given (m).
+        altitude_m: f64,
+    },
+}
