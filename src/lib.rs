@@ -10,6 +10,7 @@
 
 pub mod atmosphere;
 pub mod cli;
+pub mod dynamics;
 pub mod fmi2;
 pub mod packaging;
 pub mod units;

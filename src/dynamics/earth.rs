@@ -52,15 +52,14 @@ pub fn ecef_to_geodetic(p: &Vector3<f64>) -> Geodetic {
     let rho = p.x.hypot(p.y);
     let longitude_rad = p.y.atan2(p.x);
     let mut lat = p.z.atan2(rho * (1.0 - ECCENTRICITY_SQ));
-    let mut h = 0.0;
     for _ in 0..4 {
         let (s, c) = lat.sin_cos();
         let n = EQUATORIAL_RADIUS_M / (1.0 - ECCENTRICITY_SQ * s * s).sqrt();
-        h = rho * c + p.z * s - EQUATORIAL_RADIUS_M * (1.0 - ECCENTRICITY_SQ * s * s).sqrt();
+        let h = rho * c + p.z * s - EQUATORIAL_RADIUS_M * (1.0 - ECCENTRICITY_SQ * s * s).sqrt();
         lat = p.z.atan2(rho * (1.0 - ECCENTRICITY_SQ * n / (n + h)));
     }
     let (s, c) = lat.sin_cos();
-    h = rho * c + p.z * s - EQUATORIAL_RADIUS_M * (1.0 - ECCENTRICITY_SQ * s * s).sqrt();
+    let h = rho * c + p.z * s - EQUATORIAL_RADIUS_M * (1.0 - ECCENTRICITY_SQ * s * s).sqrt();
     Geodetic {
         latitude_rad: lat,
         longitude_rad,

@@ -210,3 +210,44 @@ pub fn documentation_html<M: Model>() -> String {
     let _ = writeln!(h, "</table></body></html>");
     h
 }
+
+/// Test helper for FMU crates: compares `modeldescriptions/<id>.xml` under `root` with the
+/// XML rendered from the code and panics with the first differing line. With `ARCC_BLESS=1`
+/// in the environment it writes the file instead.
+pub fn check_committed<M: Model>(root: &std::path::Path, id: &str) {
+    let path = root.join("modeldescriptions").join(format!("{id}.xml"));
+    let rendered = model_description::<M>();
+    if std::env::var_os("ARCC_BLESS").is_some() {
+        std::fs::write(&path, &rendered).expect("writing the model description");
+        return;
+    }
+    let committed = std::fs::read_to_string(&path)
+        .unwrap_or_else(|e| panic!("{}: {e} (run with ARCC_BLESS=1 to write it)", path.display()));
+    for (n, (a, b)) in committed.lines().zip(rendered.lines()).enumerate() {
+        assert_eq!(
+            a,
+            b,
+            "{} line {} disagrees with the code (left: file, right: code); \
+             if the code is right, run ARCC_BLESS=1 cargo test -p {id}",
+            path.display(),
+            n + 1
+        );
+    }
+    assert_eq!(
+        committed.lines().count(),
+        rendered.lines().count(),
+        "{} and the code differ in length",
+        path.display()
+    );
+    for (i, v) in M::variables().iter().enumerate() {
+        if let Some(deps) = v.depends_on {
+            for d in deps {
+                assert!(
+                    M::variables().iter().any(|w| w.name == *d),
+                    "variable {i} `{}` depends on unknown `{d}`",
+                    v.name
+                );
+            }
+        }
+    }
+}

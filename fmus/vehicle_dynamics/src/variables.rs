@@ -1,0 +1,68 @@
+//! The variable table of `vehicle_dynamics` (value reference = position).
+
+use std::f64::consts::PI;
+
+const DEG: f64 = PI / 180.0;
+
+arcc::fmi2_variables! {
+    // Parameters
+    launch_latitude_rad: Real, Parameter, Fixed, "rad", start Some(30.4 * DEG), min -PI / 2.0, max PI / 2.0, "Geodetic latitude of the runway start";
+    launch_longitude_rad: Real, Parameter, Fixed, "rad", start Some(130.97 * DEG), min -2.0 * PI, max 2.0 * PI, "Longitude of the runway start";
+    launch_altitude_m: Real, Parameter, Fixed, "m", start Some(0.0), min -500.0, max 10000.0, "Runway height above the WGS-84 ellipsoid; also the ground level everywhere";
+    runway_heading_rad: Real, Parameter, Fixed, "rad", start Some(90.0 * DEG), "Runway heading from north, clockwise";
+    dry_mass_kg: Real, Parameter, Fixed, "kg", start Some(100000.0), min 1.0, "Dry mass (everything but usable propellant)";
+    propellant_mass_kg: Real, Parameter, Fixed, "kg", start Some(250000.0), min 0.0, "Usable propellant at the start; the start mass is dry_mass_kg + propellant_mass_kg";
+    pitch_inertia_kg_m2: Real, Parameter, Fixed, "kg.m2", start Some(8.0e7), min 1.0, "Pitch moment of inertia about the centre of gravity";
+    runway_friction: Real, Parameter, Fixed, "", start Some(0.02), min 0.0, max 1.0, "Rolling friction coefficient of the wheels";
+    max_ground_pitch_rad: Real, Parameter, Fixed, "rad", start Some(12.0 * DEG), min 0.0, max 1.5, "Largest pitch on the ground (tail strike)";
+    j2_enabled: Boolean, Parameter, Fixed, "", start Some(1.0), "Include the J2 zonal term in gravity";
+    max_integration_step_s: Real, Parameter, Fixed, "s", start Some(0.02), min 1.0e-6, max 10.0, "Largest internal RK4 step";
+    start_in_flight: Boolean, Parameter, Fixed, "", start Some(0.0), "Start in flight at the initial_* state instead of at rest on the runway";
+    initial_altitude_m: Real, Parameter, Fixed, "m", start Some(0.0), "In-flight start: geodetic altitude (latitude and longitude are the launch ones)";
+    initial_speed_m_s: Real, Parameter, Fixed, "m/s", start Some(0.0), min 0.0, "In-flight start: Earth-relative speed";
+    initial_flight_path_angle_rad: Real, Parameter, Fixed, "rad", start Some(0.0), min -PI / 2.0, max PI / 2.0, "In-flight start: flight-path angle";
+    initial_heading_rad: Real, Parameter, Fixed, "rad", start Some(90.0 * DEG), "In-flight start: heading of the Earth-relative velocity";
+    initial_pitch_rad: Real, Parameter, Fixed, "rad", start Some(0.0), min -PI, max PI, "In-flight start: pitch above the local horizontal";
+    // Inputs
+    thrust_axial_n: Real, Input, Continuous, "N", start Some(0.0), "Thrust along body x (forward)";
+    thrust_normal_n: Real, Input, Continuous, "N", start Some(0.0), "Thrust along body z (toward the upper side)";
+    thrust_moment_nm: Real, Input, Continuous, "N.m", start Some(0.0), "Pitching moment of the thrust about the c.g., nose-up positive";
+    lift_n: Real, Input, Continuous, "N", start Some(0.0), "Lift, normal to the Earth-relative velocity in the pitch plane";
+    drag_n: Real, Input, Continuous, "N", start Some(0.0), "Drag, opposite the Earth-relative velocity";
+    aero_moment_nm: Real, Input, Continuous, "N.m", start Some(0.0), "Aerodynamic pitching moment about the c.g.";
+    control_moment_nm: Real, Input, Continuous, "N.m", start Some(0.0), "Reaction-control pitching moment";
+    propellant_flow_kg_s: Real, Input, Continuous, "kg/s", start Some(0.0), min 0.0, "Propellant mass flow leaving the vehicle";
+    // Outputs (no direct feedthrough: every output depends on the state only)
+    altitude_m: Real, Output, Continuous, "m", start None, "Geodetic altitude above WGS-84", deps [];
+    latitude_rad: Real, Output, Continuous, "rad", start None, "Geodetic latitude", deps [];
+    longitude_rad: Real, Output, Continuous, "rad", start None, "Longitude", deps [];
+    downrange_m: Real, Output, Continuous, "m", start None, "Great-circle distance from the runway start (mean sphere)", deps [];
+    speed_m_s: Real, Output, Continuous, "m/s", start None, "Earth-relative speed", deps [];
+    inertial_speed_m_s: Real, Output, Continuous, "m/s", start None, "Inertial speed", deps [];
+    flight_path_angle_rad: Real, Output, Continuous, "rad", start None, "Flight-path angle of the Earth-relative velocity", deps [];
+    heading_rad: Real, Output, Continuous, "rad", start None, "Heading of the Earth-relative velocity from north", deps [];
+    pitch_rad: Real, Output, Continuous, "rad", start None, "Pitch above the local horizontal", deps [];
+    pitch_rate_rad_s: Real, Output, Continuous, "rad/s", start None, "Inertial pitch rate", deps [];
+    alpha_rad: Real, Output, Continuous, "rad", start None, "Angle of attack (pitch minus flight-path angle)", deps [];
+    mach: Real, Output, Continuous, "", start None, "Mach number", deps [];
+    dynamic_pressure_pa: Real, Output, Continuous, "Pa", start None, "Dynamic pressure", deps [];
+    ambient_pressure_pa: Real, Output, Continuous, "Pa", start None, "Ambient pressure (USSA 1976)", deps [];
+    ambient_temperature_k: Real, Output, Continuous, "K", start None, "Ambient temperature (USSA 1976)", deps [];
+    ambient_density_kg_m3: Real, Output, Continuous, "kg/m3", start None, "Ambient density (USSA 1976)", deps [];
+    speed_of_sound_m_s: Real, Output, Continuous, "m/s", start None, "Speed of sound", deps [];
+    mass_kg: Real, Output, Continuous, "kg", start None, "Vehicle mass", deps [];
+    propellant_remaining_kg: Real, Output, Continuous, "kg", start None, "Usable propellant left", deps [];
+    apoapsis_altitude_m: Real, Output, Continuous, "m", start None, "Osculating apoapsis altitude above the equatorial radius (1e15 for an open orbit)", deps [];
+    periapsis_altitude_m: Real, Output, Continuous, "m", start None, "Osculating periapsis altitude above the equatorial radius", deps [];
+    inclination_rad: Real, Output, Continuous, "rad", start None, "Orbit inclination", deps [];
+    specific_energy_j_kg: Real, Output, Continuous, "J/kg", start None, "Specific orbital energy v^2/2 - mu/r", deps [];
+    load_factor: Real, Output, Continuous, "", start None, "Non-gravitational acceleration over g0 during the last step", deps [];
+    position_eci_x_m: Real, Output, Continuous, "m", start None, "ECI position x (ECI = ECEF at t = 0)", deps [];
+    position_eci_y_m: Real, Output, Continuous, "m", start None, "ECI position y", deps [];
+    position_eci_z_m: Real, Output, Continuous, "m", start None, "ECI position z", deps [];
+    velocity_eci_x_m_s: Real, Output, Continuous, "m/s", start None, "ECI velocity x", deps [];
+    velocity_eci_y_m_s: Real, Output, Continuous, "m/s", start None, "ECI velocity y", deps [];
+    velocity_eci_z_m_s: Real, Output, Continuous, "m/s", start None, "ECI velocity z", deps [];
+    on_ground: Boolean, Output, Discrete, "", start None, "Rolling on the runway", deps [];
+    propellant_exhausted: Boolean, Output, Discrete, "", start None, "The usable propellant is used up", deps [];
+}
