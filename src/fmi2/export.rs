@@ -418,7 +418,8 @@ pub unsafe fn status<M: Model, T>(
 #[macro_export]
 macro_rules! export_fmi2 {
     ($model:ty) => {
-        mod fmi2_exports {
+        /// The exported FMI 2.0 functions (callable in-process from tests).
+        pub mod fmi2_exports {
             #![allow(non_snake_case, clippy::missing_safety_doc)]
             use super::*;
             use $crate::fmi2::export as x;
