@@ -13,4 +13,5 @@ pub mod cli;
 pub mod dynamics;
 pub mod fmi2;
 pub mod packaging;
+pub mod plot;
 pub mod units;

@@ -5,7 +5,13 @@ use arcc::dynamics::earth::{EQUATORIAL_RADIUS_M, GM_M3_S2, J2};
 use arcc::dynamics::{orbit, Mode, Vehicle, VehicleInputs, VehicleParams};
 use std::f64::consts::{PI, TAU};
 
-fn in_flight(altitude_m: f64, speed_m_s: f64, heading_deg: f64, j2: bool, max_step_s: f64) -> Vehicle {
+fn in_flight(
+    altitude_m: f64,
+    speed_m_s: f64,
+    heading_deg: f64,
+    j2: bool,
+    max_step_s: f64,
+) -> Vehicle {
     let p = VehicleParams {
         start_in_flight: true,
         initial_altitude_m: altitude_m,
@@ -43,7 +49,8 @@ fn val_kepler_coast_one_orbit() {
     let e1 = elements(&v);
     // RK4 at 0.5 s: truncation error ~ (n dt)^5 per step ≈ 1e-16, far below the 1e-9 asked.
     let de = ((e1.specific_energy_j_kg - e0.specific_energy_j_kg) / e0.specific_energy_j_kg).abs();
-    let dh = ((e1.angular_momentum_m2_s - e0.angular_momentum_m2_s) / e0.angular_momentum_m2_s).abs();
+    let dh =
+        ((e1.angular_momentum_m2_s - e0.angular_momentum_m2_s) / e0.angular_momentum_m2_s).abs();
     assert!(de < 1e-9, "energy drift {de:e}");
     assert!(dh < 1e-9, "angular momentum drift {dh:e}");
     // Back at the start after one Kepler period: the miss distance over the speed is the
@@ -88,7 +95,10 @@ fn val_j2_nodal_regression_rate() {
     // 1 %: the formula is first order in J2 and uses mean elements, while a, e, i here are
     // the osculating start values (they differ by O(J2) ≈ 0.1 %, raised to the 3.5 power).
     let rel = ((slope - analytic) / analytic).abs();
-    assert!(rel < 0.01, "numerical {slope:e} rad/s vs analytic {analytic:e} rad/s ({rel:e})");
+    assert!(
+        rel < 0.01,
+        "numerical {slope:e} rad/s vs analytic {analytic:e} rad/s ({rel:e})"
+    );
 }
 
 /// At rest on the runway with no thrust the vehicle stays fixed to the Earth for 60 s.
@@ -107,7 +117,11 @@ fn val_at_rest_on_runway_stays_earth_fixed() {
     assert!((n1.longitude_rad - n0.longitude_rad).abs() < 1e-12);
     assert!((n1.altitude_m - n0.altitude_m).abs() < 1e-6);
     // The inertial speed is the Earth's surface speed at 30.4° N: ω (N + h) cos φ.
-    assert!((n1.inertial_speed_m_s - 401.6).abs() < 0.5, "{}", n1.inertial_speed_m_s);
+    assert!(
+        (n1.inertial_speed_m_s - 401.6).abs() < 0.5,
+        "{}",
+        n1.inertial_speed_m_s
+    );
 }
 
 /// Constant thrust, lift ∝ V², rolling friction μ(mg − L): a = A + B V² with A = T/m − μg,
@@ -117,7 +131,9 @@ fn val_at_rest_on_runway_stays_earth_fixed() {
 fn val_takeoff_roll_matches_hand_calculation() {
     let p = VehicleParams::default();
     let mut v = Vehicle::new(p, 0.0).unwrap();
-    let Mode::Ground { runway, .. } = v.mode else { panic!("not on the runway") };
+    let Mode::Ground { runway, .. } = v.mode else {
+        panic!("not on the runway")
+    };
     let m = p.dry_mass_kg + p.propellant_mass_kg;
     let g = runway.gravity_m_s2;
     let thrust = 1.2e6;
@@ -138,15 +154,25 @@ fn val_takeoff_roll_matches_hand_calculation() {
             }
             Mode::Flight { .. } => break,
         };
-        let u = VehicleInputs { thrust_axial_n: thrust, lift_n: k * speed * speed, ..Default::default() };
+        let u = VehicleInputs {
+            thrust_axial_n: thrust,
+            lift_n: k * speed * speed,
+            ..Default::default()
+        };
         t = k_step as f64 * h;
         v.step(&u, t, h).unwrap();
     }
     // 0.2 %: the lift is held over each 10 ms step (zero-order hold) and liftoff is detected
     // at the end of a 10 ms substep (≤ 1.2 m of the ≈ 2 km roll).
     assert!(!v.on_ground(), "no liftoff");
-    assert!(((s_lo - s_hand) / s_hand).abs() < 2e-3, "distance {s_lo} m vs hand {s_hand} m");
-    assert!(((t - t_hand) / t_hand).abs() < 2e-3, "time {t} s vs hand {t_hand} s");
+    assert!(
+        ((s_lo - s_hand) / s_hand).abs() < 2e-3,
+        "distance {s_lo} m vs hand {s_hand} m"
+    );
+    assert!(
+        ((t - t_hand) / t_hand).abs() < 2e-3,
+        "time {t} s vs hand {t_hand} s"
+    );
 }
 
 /// The result does not depend on the macro step: a ballistic arc (120 km, 3 km/s, climbing

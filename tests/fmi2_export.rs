@@ -35,7 +35,11 @@ impl Model for Probe {
         VARIABLES
     }
     fn new() -> Self {
-        Probe { integral: 0.0, steps: 0, gain: 0.0 }
+        Probe {
+            integral: 0.0,
+            steps: 0,
+            gain: 0.0,
+        }
     }
     fn initialize(&mut self, v: &Values, _t: f64) -> Result<(), ModelError> {
         self.gain = v.real(Vr::gain);
@@ -52,7 +56,9 @@ impl Model for Probe {
             panic!("boom at t = {t}");
         }
         if h > v.real(Vr::max_step_s) {
-            return Err(ModelError::Discard(format!("step {h} s is longer than max_step_s")));
+            return Err(ModelError::Discard(format!(
+                "step {h} s is longer than max_step_s"
+            )));
         }
         self.integral += v.real(Vr::u) * h;
         self.steps += 1;
@@ -68,7 +74,17 @@ fn new_instance(log: &Log) -> fmi2Component {
     let name = cstr("probe1");
     let guid = cstr(Probe::GUID);
     // SAFETY: valid strings and callbacks for the duration of the call.
-    unsafe { fmi2Instantiate(name.as_ptr(), fmi2CoSimulation, guid.as_ptr(), std::ptr::null(), &cb, 0, 0) }
+    unsafe {
+        fmi2Instantiate(
+            name.as_ptr(),
+            fmi2CoSimulation,
+            guid.as_ptr(),
+            std::ptr::null(),
+            &cb,
+            0,
+            0,
+        )
+    }
 }
 
 unsafe fn init(c: fmi2Component) {
@@ -93,7 +109,11 @@ fn illegal_call_sequence_is_an_error() {
     let c = new_instance(&log);
     unsafe {
         assert_eq!(fmi2DoStep(c, 0.0, 0.1, 1), fmi2Error);
-        assert!(logged(&log, fmi2Error, &["fmi2DoStep", "not allowed", "Instantiated"]));
+        assert!(logged(
+            &log,
+            fmi2Error,
+            &["fmi2DoStep", "not allowed", "Instantiated"]
+        ));
         assert_eq!(fmi2Reset(c), fmi2OK);
         init(c);
         assert_eq!(fmi2ExitInitializationMode(c), fmi2Error);
@@ -139,7 +159,11 @@ fn bad_value_references_types_and_causalities_are_errors() {
         init(c);
         let mut b = 0;
         assert_eq!(fmi2GetBoolean(c, &(Vr::y as u32), 1, &mut b), fmi2Error);
-        assert!(logged(&log, fmi2Error, &["`y`", "is a Real, not a Boolean"]));
+        assert!(logged(
+            &log,
+            fmi2Error,
+            &["`y`", "is a Real, not a Boolean"]
+        ));
         fmi2FreeInstance(c);
     }
 }
@@ -167,7 +191,17 @@ fn guid_mismatch_returns_null_with_a_message() {
     let cb = callbacks(&log);
     let name = cstr("p");
     let guid = cstr("{wrong}");
-    let c = unsafe { fmi2Instantiate(name.as_ptr(), fmi2CoSimulation, guid.as_ptr(), std::ptr::null(), &cb, 0, 0) };
+    let c = unsafe {
+        fmi2Instantiate(
+            name.as_ptr(),
+            fmi2CoSimulation,
+            guid.as_ptr(),
+            std::ptr::null(),
+            &cb,
+            0,
+            0,
+        )
+    };
     assert!(c.is_null());
     assert!(logged(&log, fmi2Error, &["GUID mismatch", "{wrong}"]));
 }
@@ -183,7 +217,10 @@ fn discard_then_restore_and_retry() {
         assert_eq!(fmi2GetFMUstate(c, &mut s), fmi2OK);
         assert_eq!(fmi2DoStep(c, 0.0, 2.0, 0), fmi2Discard);
         let mut last = 0.0;
-        assert_eq!(fmi2GetRealStatus(c, fmi2LastSuccessfulTime, &mut last), fmi2OK);
+        assert_eq!(
+            fmi2GetRealStatus(c, fmi2LastSuccessfulTime, &mut last),
+            fmi2OK
+        );
         assert_eq!(last, 0.0);
         assert_eq!(fmi2SetFMUstate(c, s), fmi2OK);
         assert_eq!(fmi2DoStep(c, 0.0, 0.5, 0), fmi2OK);
@@ -210,13 +247,19 @@ fn serialized_state_round_trip() {
         let y_saved = get_real(c, Vr::y);
         assert_eq!(fmi2DoStep(c, 0.1, 0.1, 0), fmi2OK);
         let mut s2: fmi2FMUstate = null_mut();
-        assert_eq!(fmi2DeSerializeFMUstate(c, buf.as_ptr(), size, &mut s2), fmi2OK);
+        assert_eq!(
+            fmi2DeSerializeFMUstate(c, buf.as_ptr(), size, &mut s2),
+            fmi2OK
+        );
         assert_eq!(fmi2SetFMUstate(c, s2), fmi2OK);
         assert_eq!(get_real(c, Vr::y).to_bits(), y_saved.to_bits());
         // A corrupt buffer is an error, not a crash.
         buf[0] ^= 0x55;
         let mut s3: fmi2FMUstate = null_mut();
-        assert_eq!(fmi2DeSerializeFMUstate(c, buf.as_ptr(), size, &mut s3), fmi2Error);
+        assert_eq!(
+            fmi2DeSerializeFMUstate(c, buf.as_ptr(), size, &mut s3),
+            fmi2Error
+        );
         fmi2FreeFMUstate(c, &mut s);
         fmi2FreeFMUstate(c, &mut s2);
         fmi2FreeInstance(c);

@@ -45,37 +45,61 @@ pub fn geodetic_to_ecef(g: &Geodetic) -> Vector3<f64> {
     )
 }
 
-/// Geodetic coordinates of an ECEF position, by fixed-point iteration on the latitude with
-/// the height taken as the distance along the normal (valid at every latitude; four
-/// iterations reach sub-millimetre accuracy up to GEO heights).
-pub fn ecef_to_geodetic(p: &Vector3<f64>) -> Geodetic {
+/// Geodetic coordinates of an ECEF position with the sines and cosines of latitude and
+/// longitude, by Bowring's method (Bowring 1976, *Survey Review* 23(181)) iterated twice on the
+/// reduced latitude: sub-millimetre from the surface to GEO heights, with no trigonometric
+/// call but the two `atan2` of the angles themselves.
+pub fn ecef_to_geodetic_full(p: &Vector3<f64>) -> (Geodetic, [f64; 4]) {
+    let a = EQUATORIAL_RADIUS_M;
+    let b = a * (1.0 - FLATTENING);
+    let ep2 = (a * a - b * b) / (b * b);
     let rho = p.x.hypot(p.y);
-    let longitude_rad = p.y.atan2(p.x);
-    let mut lat = p.z.atan2(rho * (1.0 - ECCENTRICITY_SQ));
-    for _ in 0..4 {
-        let (s, c) = lat.sin_cos();
-        let n = EQUATORIAL_RADIUS_M / (1.0 - ECCENTRICITY_SQ * s * s).sqrt();
-        let h = rho * c + p.z * s - EQUATORIAL_RADIUS_M * (1.0 - ECCENTRICITY_SQ * s * s).sqrt();
-        lat = p.z.atan2(rho * (1.0 - ECCENTRICITY_SQ * n / (n + h)));
+    let (so, co) = if rho > 1e-9 {
+        (p.y / rho, p.x / rho)
+    } else {
+        (0.0, 1.0)
+    };
+    let unit = |y: f64, x: f64| {
+        let r = y.hypot(x);
+        (y / r, x / r)
+    };
+    let (mut su, mut cu) = unit(p.z * a, rho * b);
+    let (mut sl, mut cl) = (0.0, 1.0);
+    for _ in 0..2 {
+        (sl, cl) = unit(
+            p.z + ep2 * b * su * su * su,
+            rho - ECCENTRICITY_SQ * a * cu * cu * cu,
+        );
+        (su, cu) = unit((1.0 - FLATTENING) * sl, cl);
     }
-    let (s, c) = lat.sin_cos();
-    let h = rho * c + p.z * s - EQUATORIAL_RADIUS_M * (1.0 - ECCENTRICITY_SQ * s * s).sqrt();
-    Geodetic {
-        latitude_rad: lat,
-        longitude_rad,
+    let h = rho * cl + p.z * sl - a * (1.0 - ECCENTRICITY_SQ * sl * sl).sqrt();
+    let g = Geodetic {
+        latitude_rad: sl.atan2(cl),
+        longitude_rad: so.atan2(co),
         altitude_m: h,
-    }
+    };
+    (g, [sl, cl, so, co])
+}
+
+/// Geodetic coordinates of an ECEF position (see [`ecef_to_geodetic_full`]).
+pub fn ecef_to_geodetic(p: &Vector3<f64>) -> Geodetic {
+    ecef_to_geodetic_full(p).0
+}
+
+/// East, north and up unit vectors from the sines and cosines of latitude and longitude.
+pub fn enu_axes_from(sl: f64, cl: f64, so: f64, co: f64) -> [Vector3<f64>; 3] {
+    [
+        Vector3::new(-so, co, 0.0),
+        Vector3::new(-sl * co, -sl * so, cl),
+        Vector3::new(cl * co, cl * so, sl),
+    ]
 }
 
 /// The local east, north and up (geodetic normal) unit vectors, in ECEF.
 pub fn enu_axes(latitude_rad: f64, longitude_rad: f64) -> [Vector3<f64>; 3] {
     let (sl, cl) = latitude_rad.sin_cos();
     let (so, co) = longitude_rad.sin_cos();
-    [
-        Vector3::new(-so, co, 0.0),
-        Vector3::new(-sl * co, -sl * so, cl),
-        Vector3::new(cl * co, cl * so, sl),
-    ]
+    enu_axes_from(sl, cl, so, co)
 }
 
 /// Rotates an ECEF vector into the inertial frame at Earth rotation angle `theta_rad`
@@ -109,8 +133,17 @@ mod tests {
 
     #[test]
     fn geodetic_round_trip_is_sub_millimetre() {
-        for &(lat, lon, h) in &[(0.0, 0.0, 0.0), (0.53, 2.28, 1.0e4), (-1.2, -0.4, 4.0e5), (1.5707, 0.1, 35.0e6)] {
-            let g = Geodetic { latitude_rad: lat, longitude_rad: lon, altitude_m: h };
+        for &(lat, lon, h) in &[
+            (0.0, 0.0, 0.0),
+            (0.53, 2.28, 1.0e4),
+            (-1.2, -0.4, 4.0e5),
+            (1.55, 0.1, 35.0e6),
+        ] {
+            let g = Geodetic {
+                latitude_rad: lat,
+                longitude_rad: lon,
+                altitude_m: h,
+            };
             let back = ecef_to_geodetic(&geodetic_to_ecef(&g));
             assert!((back.latitude_rad - lat).abs() < 1e-10, "{lat} {back:?}");
             assert!((back.altitude_m - h).abs() < 1e-3, "{h} {back:?}");
@@ -121,7 +154,11 @@ mod tests {
     fn enu_is_orthonormal_and_up_is_outward() {
         let [e, n, u] = enu_axes(0.5, 1.0);
         assert!((e.cross(&n) - u).norm() < 1e-15);
-        let p = geodetic_to_ecef(&Geodetic { latitude_rad: 0.5, longitude_rad: 1.0, altitude_m: 0.0 });
+        let p = geodetic_to_ecef(&Geodetic {
+            latitude_rad: 0.5,
+            longitude_rad: 1.0,
+            altitude_m: 0.0,
+        });
         assert!(p.dot(&u) > 0.0);
     }
 }

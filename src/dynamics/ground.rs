@@ -32,7 +32,8 @@ impl Runway {
         let [e, n, u] = enu_axes(at.latitude_rad, at.longitude_rad);
         let (s, c) = heading_rad.sin_cos();
         let w = rotation_vector();
-        let g_eff = gravity::acceleration(&origin_ecef, j2_enabled) - w.cross(&w.cross(&origin_ecef));
+        let g_eff =
+            gravity::acceleration(&origin_ecef, j2_enabled) - w.cross(&w.cross(&origin_ecef));
         Self {
             origin_ecef,
             along_ecef: n * c + e * s,
@@ -63,7 +64,14 @@ pub struct GroundForces {
 }
 
 /// Forces on the vehicle rolling at `v_m_s` with pitch `theta_rad` and mass `m_kg`.
-pub fn forces(runway: &Runway, u: &VehicleInputs, theta_rad: f64, v_m_s: f64, m_kg: f64, friction: f64) -> GroundForces {
+pub fn forces(
+    runway: &Runway,
+    u: &VehicleInputs,
+    theta_rad: f64,
+    v_m_s: f64,
+    m_kg: f64,
+    friction: f64,
+) -> GroundForces {
     let (s, c) = theta_rad.sin_cos();
     let thrust_h = u.thrust_axial_n * c - u.thrust_normal_n * s;
     let vertical = u.thrust_axial_n * s + u.thrust_normal_n * c + u.lift_n;

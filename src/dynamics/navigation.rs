@@ -91,28 +91,36 @@ impl Vehicle {
         let u = &self.last_inputs;
         let (speed, gamma) = match self.mode {
             Mode::Ground { v_m_s, .. } => (v_m_s, 0.0),
-            Mode::Flight { .. } => (frame.speed_m_s, frame.flight_path_angle_rad),
+            Mode::Flight { .. } => (frame.speed_m_s, frame.flight_path_angle_rad()),
         };
         let specific_force_n = match self.mode {
             Mode::Ground { runway, v_m_s, .. } => {
-                let gf = ground::forces(&runway, u, self.pitch_rad, v_m_s, self.mass_kg, p.runway_friction);
+                let gf = ground::forces(
+                    &runway,
+                    u,
+                    self.pitch_rad,
+                    v_m_s,
+                    self.mass_kg,
+                    p.runway_friction,
+                );
                 gf.along_n.hypot(gf.vertical_n + gf.normal_n.max(0.0))
             }
-            Mode::Flight { .. } => (frame.body_x(self.pitch_rad) * u.thrust_axial_n
-                + frame.body_z(self.pitch_rad) * u.thrust_normal_n
-                + frame.lift_axis() * u.lift_n
-                - frame.velocity_axis() * u.drag_n)
-                .norm(),
+            Mode::Flight { .. } => frame.applied_force(self.pitch_rad, u).norm(),
         };
         Ok(Navigation {
             altitude_m: g.altitude_m,
             latitude_rad: g.latitude_rad,
             longitude_rad: g.longitude_rad,
-            downrange_m: great_circle_m(p.launch_latitude_rad, p.launch_longitude_rad, g.latitude_rad, g.longitude_rad),
+            downrange_m: great_circle_m(
+                p.launch_latitude_rad,
+                p.launch_longitude_rad,
+                g.latitude_rad,
+                g.longitude_rad,
+            ),
             speed_m_s: speed,
             inertial_speed_m_s: v.norm(),
             flight_path_angle_rad: gamma,
-            heading_rad: frame.heading_rad,
+            heading_rad: frame.heading_rad(),
             pitch_rad: self.pitch_rad,
             pitch_rate_rad_s: self.pitch_rate_rad_s,
             alpha_rad: self.pitch_rad - gamma,

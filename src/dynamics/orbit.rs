@@ -45,7 +45,11 @@ pub fn elements(r: &Vector3<f64>, v: &Vector3<f64>) -> Elements {
     } else {
         OPEN_ORBIT_APOAPSIS_M
     };
-    let inclination_rad = if hn > 0.0 { (h.z / hn).clamp(-1.0, 1.0).acos() } else { 0.0 };
+    let inclination_rad = if hn > 0.0 {
+        (h.z / hn).clamp(-1.0, 1.0).acos()
+    } else {
+        0.0
+    };
     let raan = (h.x).atan2(-h.y).rem_euclid(std::f64::consts::TAU);
     Elements {
         semi_major_axis_m: a,

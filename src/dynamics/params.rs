@@ -108,11 +108,20 @@ pub enum DynamicsError {
     Domain(String),
 }
 
-fn check(name: &'static str, value: f64, ok: bool, reason: &'static str) -> Result<(), DynamicsError> {
+fn check(
+    name: &'static str,
+    value: f64,
+    ok: bool,
+    reason: &'static str,
+) -> Result<(), DynamicsError> {
     if ok && value.is_finite() {
         Ok(())
     } else {
-        Err(DynamicsError::Parameter { name, value, reason })
+        Err(DynamicsError::Parameter {
+            name,
+            value,
+            reason,
+        })
     }
 }
 
@@ -121,22 +130,97 @@ impl VehicleParams {
     pub fn validate(&self) -> Result<(), DynamicsError> {
         use std::f64::consts::{FRAC_PI_2, PI};
         let p = self;
-        check("launch_latitude_rad", p.launch_latitude_rad, p.launch_latitude_rad.abs() <= FRAC_PI_2, "must be within ±π/2")?;
-        check("launch_longitude_rad", p.launch_longitude_rad, p.launch_longitude_rad.abs() <= 2.0 * PI, "must be within ±2π")?;
-        check("launch_altitude_m", p.launch_altitude_m, (-500.0..=10_000.0).contains(&p.launch_altitude_m), "must be within -500..10000 m")?;
-        check("runway_heading_rad", p.runway_heading_rad, true, "must be finite")?;
-        check("dry_mass_kg", p.dry_mass_kg, p.dry_mass_kg > 0.0, "must be positive")?;
-        check("propellant_mass_kg", p.propellant_mass_kg, p.propellant_mass_kg >= 0.0, "must not be negative")?;
-        check("pitch_inertia_kg_m2", p.pitch_inertia_kg_m2, p.pitch_inertia_kg_m2 > 0.0, "must be positive")?;
-        check("runway_friction", p.runway_friction, (0.0..=1.0).contains(&p.runway_friction), "must be within 0..1")?;
-        check("max_ground_pitch_rad", p.max_ground_pitch_rad, (0.0..FRAC_PI_2).contains(&p.max_ground_pitch_rad), "must be within 0..π/2")?;
-        check("max_integration_step_s", p.max_integration_step_s, p.max_integration_step_s > 0.0 && p.max_integration_step_s <= 10.0, "must be within (0, 10] s")?;
+        check(
+            "launch_latitude_rad",
+            p.launch_latitude_rad,
+            p.launch_latitude_rad.abs() <= FRAC_PI_2,
+            "must be within ±π/2",
+        )?;
+        check(
+            "launch_longitude_rad",
+            p.launch_longitude_rad,
+            p.launch_longitude_rad.abs() <= 2.0 * PI,
+            "must be within ±2π",
+        )?;
+        check(
+            "launch_altitude_m",
+            p.launch_altitude_m,
+            (-500.0..=10_000.0).contains(&p.launch_altitude_m),
+            "must be within -500..10000 m",
+        )?;
+        check(
+            "runway_heading_rad",
+            p.runway_heading_rad,
+            true,
+            "must be finite",
+        )?;
+        check(
+            "dry_mass_kg",
+            p.dry_mass_kg,
+            p.dry_mass_kg > 0.0,
+            "must be positive",
+        )?;
+        check(
+            "propellant_mass_kg",
+            p.propellant_mass_kg,
+            p.propellant_mass_kg >= 0.0,
+            "must not be negative",
+        )?;
+        check(
+            "pitch_inertia_kg_m2",
+            p.pitch_inertia_kg_m2,
+            p.pitch_inertia_kg_m2 > 0.0,
+            "must be positive",
+        )?;
+        check(
+            "runway_friction",
+            p.runway_friction,
+            (0.0..=1.0).contains(&p.runway_friction),
+            "must be within 0..1",
+        )?;
+        check(
+            "max_ground_pitch_rad",
+            p.max_ground_pitch_rad,
+            (0.0..FRAC_PI_2).contains(&p.max_ground_pitch_rad),
+            "must be within 0..π/2",
+        )?;
+        check(
+            "max_integration_step_s",
+            p.max_integration_step_s,
+            p.max_integration_step_s > 0.0 && p.max_integration_step_s <= 10.0,
+            "must be within (0, 10] s",
+        )?;
         if p.start_in_flight {
-            check("initial_altitude_m", p.initial_altitude_m, p.initial_altitude_m >= p.launch_altitude_m, "must not be below the runway")?;
-            check("initial_speed_m_s", p.initial_speed_m_s, p.initial_speed_m_s > 0.0, "must be positive for an in-flight start")?;
-            check("initial_flight_path_angle_rad", p.initial_flight_path_angle_rad, p.initial_flight_path_angle_rad.abs() <= FRAC_PI_2, "must be within ±π/2")?;
-            check("initial_heading_rad", p.initial_heading_rad, true, "must be finite")?;
-            check("initial_pitch_rad", p.initial_pitch_rad, p.initial_pitch_rad.abs() <= PI, "must be within ±π")?;
+            check(
+                "initial_altitude_m",
+                p.initial_altitude_m,
+                p.initial_altitude_m >= p.launch_altitude_m,
+                "must not be below the runway",
+            )?;
+            check(
+                "initial_speed_m_s",
+                p.initial_speed_m_s,
+                p.initial_speed_m_s > 0.0,
+                "must be positive for an in-flight start",
+            )?;
+            check(
+                "initial_flight_path_angle_rad",
+                p.initial_flight_path_angle_rad,
+                p.initial_flight_path_angle_rad.abs() <= FRAC_PI_2,
+                "must be within ±π/2",
+            )?;
+            check(
+                "initial_heading_rad",
+                p.initial_heading_rad,
+                true,
+                "must be finite",
+            )?;
+            check(
+                "initial_pitch_rad",
+                p.initial_pitch_rad,
+                p.initial_pitch_rad.abs() <= PI,
+                "must be within ±π",
+            )?;
         }
         Ok(())
     }

@@ -1,12 +1,12 @@
 //! The vehicle's state and its integration: ground roll, then 3-D flight in the inertial
 //! frame with a pitch degree of freedom, by fixed-step RK4 substeps inside each macro step.
 
+use super::earth::{ecef_to_eci, enu_axes, rotation_vector, Geodetic};
 use super::earth::{geodetic_to_ecef, ROTATION_RATE_RAD_S};
 use super::frames::LocalFrame;
-use super::ground::{self, Runway};
 use super::gravity;
+use super::ground::{self, Runway};
 use super::params::{DynamicsError, VehicleInputs, VehicleParams};
-use super::earth::{ecef_to_eci, enu_axes, rotation_vector, Geodetic};
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
@@ -69,7 +69,10 @@ impl Vehicle {
         };
         let theta_g = earth_angle_rad(time_s);
         let (mode, pitch, heading) = if params.start_in_flight {
-            let at = Geodetic { altitude_m: params.initial_altitude_m, ..launch };
+            let at = Geodetic {
+                altitude_m: params.initial_altitude_m,
+                ..launch
+            };
             let p = geodetic_to_ecef(&at);
             let [e, n, u] = enu_axes(at.latitude_rad, at.longitude_rad);
             let (sg, cg) = params.initial_flight_path_angle_rad.sin_cos();
@@ -83,7 +86,15 @@ impl Vehicle {
             (mode, params.initial_pitch_rad, params.initial_heading_rad)
         } else {
             let runway = Runway::new(&launch, params.runway_heading_rad, params.j2_enabled);
-            (Mode::Ground { runway, s_m: 0.0, v_m_s: 0.0 }, 0.0, params.runway_heading_rad)
+            (
+                Mode::Ground {
+                    runway,
+                    s_m: 0.0,
+                    v_m_s: 0.0,
+                },
+                0.0,
+                params.runway_heading_rad,
+            )
         };
         Ok(Self {
             params,
@@ -105,21 +116,34 @@ impl Vehicle {
     /// Inertial position and velocity now.
     pub fn inertial_state(&self) -> (Vector3<f64>, Vector3<f64>) {
         match self.mode {
-            Mode::Ground { runway, s_m, v_m_s } => runway.to_inertial(s_m, v_m_s, earth_angle_rad(self.time_s)),
+            Mode::Ground { runway, s_m, v_m_s } => {
+                runway.to_inertial(s_m, v_m_s, earth_angle_rad(self.time_s))
+            }
             Mode::Flight { r_m, v_m_s } => (r_m, v_m_s),
         }
     }
 
     /// Advances the state from `time_s` over `step_s` with `inputs` held constant.
-    pub fn step(&mut self, inputs: &VehicleInputs, time_s: f64, step_s: f64) -> Result<(), DynamicsError> {
-        let n = (step_s / self.params.max_integration_step_s).ceil().max(1.0) as usize;
+    pub fn step(
+        &mut self,
+        inputs: &VehicleInputs,
+        time_s: f64,
+        step_s: f64,
+    ) -> Result<(), DynamicsError> {
+        let n = (step_s / self.params.max_integration_step_s)
+            .ceil()
+            .max(1.0) as usize;
         let dt = step_s / n as f64;
         self.last_inputs = *inputs;
+        let mut frame = None;
         for k in 0..n {
             let t = time_s + k as f64 * dt;
             match self.mode {
-                Mode::Ground { .. } => self.ground_substep(inputs, t, dt),
-                Mode::Flight { .. } => self.flight_substep(inputs, t, dt)?,
+                Mode::Ground { .. } => {
+                    self.ground_substep(inputs, t, dt);
+                    frame = None;
+                }
+                Mode::Flight { .. } => frame = self.flight_substep(inputs, t, dt, frame)?,
             }
         }
         self.time_s = time_s + step_s;
@@ -131,11 +155,17 @@ impl Vehicle {
     }
 
     fn mass_rate(&self, m: f64, u: &VehicleInputs) -> f64 {
-        if m > self.params.dry_mass_kg { -u.propellant_flow_kg_s } else { 0.0 }
+        if m > self.params.dry_mass_kg {
+            -u.propellant_flow_kg_s
+        } else {
+            0.0
+        }
     }
 
     fn ground_substep(&mut self, u: &VehicleInputs, t: f64, dt: f64) {
-        let Mode::Ground { runway, s_m, v_m_s } = self.mode else { return };
+        let Mode::Ground { runway, s_m, v_m_s } = self.mode else {
+            return;
+        };
         let p = self.params;
         let moment = self.moment(u);
         let max_pitch = p.max_ground_pitch_rad;
@@ -144,10 +174,20 @@ impl Vehicle {
             let gf = ground::forces(&runway, u, y[2], y[1], y[4], p.runway_friction);
             let held_down = y[2] <= 0.0 && moment <= 0.0 && y[3] <= 0.0;
             let held_up = y[2] >= max_pitch && moment >= 0.0 && y[3] >= 0.0;
-            let qdot = if held_down || held_up { 0.0 } else { moment / p.pitch_inertia_kg_m2 };
+            let qdot = if held_down || held_up {
+                0.0
+            } else {
+                moment / p.pitch_inertia_kg_m2
+            };
             [y[1], gf.along_n / y[4], y[3], qdot, self.mass_rate(y[4], u)]
         };
-        let y0 = [s_m, v_m_s, self.pitch_rad, self.pitch_rate_rad_s, self.mass_kg];
+        let y0 = [
+            s_m,
+            v_m_s,
+            self.pitch_rad,
+            self.pitch_rate_rad_s,
+            self.mass_kg,
+        ];
         let mut y = rk4(f, y0, dt);
         y[1] = y[1].max(0.0); // friction cannot drive the vehicle backwards
         if y[2] <= 0.0 {
@@ -166,25 +206,38 @@ impl Vehicle {
             let (r, v) = runway.to_inertial(y[0], y[1], earth_angle_rad(t + dt));
             self.mode = Mode::Flight { r_m: r, v_m_s: v };
         } else {
-            self.mode = Mode::Ground { runway, s_m: y[0], v_m_s: y[1] };
+            self.mode = Mode::Ground {
+                runway,
+                s_m: y[0],
+                v_m_s: y[1],
+            };
         }
     }
 
-    fn flight_substep(&mut self, u: &VehicleInputs, t: f64, dt: f64) -> Result<(), DynamicsError> {
-        let Mode::Flight { r_m, v_m_s } = self.mode else { return Ok(()) };
+    /// One RK4 substep in flight. `start` is the frame at the current state when the last
+    /// substep computed it (the end frame of one substep is the first stage of the next); the
+    /// end frame is returned while still flying.
+    fn flight_substep(
+        &mut self,
+        u: &VehicleInputs,
+        t: f64,
+        dt: f64,
+        start: Option<LocalFrame>,
+    ) -> Result<Option<LocalFrame>, DynamicsError> {
+        let Mode::Flight { r_m, v_m_s } = self.mode else {
+            return Ok(None);
+        };
         let p = self.params;
         let moment = self.moment(u);
         let hint = self.heading_hint_rad;
-        let has_forces = u.thrust_axial_n != 0.0 || u.thrust_normal_n != 0.0 || u.lift_n != 0.0 || u.drag_n != 0.0;
-        let f = |tk: f64, y: &State| -> State {
-            let frame = LocalFrame::at(&y.r, &y.v, earth_angle_rad(tk), hint);
+        let has_forces = u.thrust_axial_n != 0.0
+            || u.thrust_normal_n != 0.0
+            || u.lift_n != 0.0
+            || u.drag_n != 0.0;
+        let f_in = |frame: &LocalFrame, y: &State| -> State {
             let mut a = gravity::acceleration(&y.r, p.j2_enabled);
             if has_forces {
-                let force = frame.body_x(y.theta) * u.thrust_axial_n
-                    + frame.body_z(y.theta) * u.thrust_normal_n
-                    + frame.lift_axis() * u.lift_n
-                    - frame.velocity_axis() * u.drag_n;
-                a += force / y.m;
+                a += frame.applied_force(y.theta, u) / y.m;
             }
             State {
                 r: y.v,
@@ -194,39 +247,69 @@ impl Vehicle {
                 m: self.mass_rate(y.m, u),
             }
         };
-        let y0 = State { r: r_m, v: v_m_s, theta: self.pitch_rad, q: self.pitch_rate_rad_s, m: self.mass_kg };
-        let k1 = f(t, &y0);
+        let f =
+            |tk: f64, y: &State| f_in(&LocalFrame::at(&y.r, &y.v, earth_angle_rad(tk), hint), y);
+        let y0 = State {
+            r: r_m,
+            v: v_m_s,
+            theta: self.pitch_rad,
+            q: self.pitch_rate_rad_s,
+            m: self.mass_kg,
+        };
+        let k1 = match start {
+            Some(frame) => f_in(&frame, &y0),
+            None => f(t, &y0),
+        };
         let k2 = f(t + dt / 2.0, &y0.add(&k1, dt / 2.0));
         let k3 = f(t + dt / 2.0, &y0.add(&k2, dt / 2.0));
         let k4 = f(t + dt, &y0.add(&k3, dt));
-        let mut y = y0.add(&k1, dt / 6.0).add(&k2, dt / 3.0).add(&k3, dt / 3.0).add(&k4, dt / 6.0);
+        let mut y = y0
+            .add(&k1, dt / 6.0)
+            .add(&k2, dt / 3.0)
+            .add(&k3, dt / 3.0)
+            .add(&k4, dt / 6.0);
         y.m = y.m.max(p.dry_mass_kg);
         if !(y.r.norm() > 1.0e6 && y.r.iter().chain(y.v.iter()).all(|x| x.is_finite())) {
-            return Err(DynamicsError::Domain(format!("position |r| = {} m at t = {} s", y.r.norm(), t + dt)));
+            return Err(DynamicsError::Domain(format!(
+                "position |r| = {} m at t = {} s",
+                y.r.norm(),
+                t + dt
+            )));
         }
         let frame = LocalFrame::at(&y.r, &y.v, earth_angle_rad(t + dt), hint);
-        self.heading_hint_rad = frame.heading_rad;
+        self.heading_hint_rad = frame.heading_rad();
         self.pitch_rad = y.theta;
         self.pitch_rate_rad_s = y.q;
         self.mass_kg = y.m;
         let below = frame.geodetic.altitude_m < p.launch_altitude_m;
         if below && frame.velocity_rel.dot(&frame.up) < 0.0 {
             self.touch_down(&frame);
+            Ok(None)
         } else {
-            self.mode = Mode::Flight { r_m: y.r, v_m_s: y.v };
+            self.mode = Mode::Flight {
+                r_m: y.r,
+                v_m_s: y.v,
+            };
+            Ok(Some(frame))
         }
-        Ok(())
     }
 
     /// Back on the ground (no ground penetration): a new runway frame under the vehicle,
     /// keeping the horizontal speed; the vertical speed is absorbed by the gear.
     fn touch_down(&mut self, frame: &LocalFrame) {
-        let at = Geodetic { altitude_m: self.params.launch_altitude_m, ..frame.geodetic };
-        let runway = Runway::new(&at, frame.heading_rad, self.params.j2_enabled);
-        let v_h = frame.speed_m_s * frame.flight_path_angle_rad.cos();
+        let at = Geodetic {
+            altitude_m: self.params.launch_altitude_m,
+            ..frame.geodetic
+        };
+        let runway = Runway::new(&at, frame.heading_rad(), self.params.j2_enabled);
+        let v_h = frame.speed_m_s * frame.cos_gamma;
         self.pitch_rad = self.pitch_rad.clamp(0.0, self.params.max_ground_pitch_rad);
         self.pitch_rate_rad_s = 0.0;
-        self.mode = Mode::Ground { runway, s_m: 0.0, v_m_s: v_h };
+        self.mode = Mode::Ground {
+            runway,
+            s_m: 0.0,
+            v_m_s: v_h,
+        };
     }
 }
 
@@ -255,7 +338,8 @@ impl State {
 
 /// One classical RK4 step of an autonomous system of fixed size.
 fn rk4<const N: usize>(f: impl Fn([f64; N]) -> [f64; N], y: [f64; N], h: f64) -> [f64; N] {
-    let add = |a: [f64; N], b: [f64; N], s: f64| -> [f64; N] { std::array::from_fn(|i| a[i] + s * b[i]) };
+    let add =
+        |a: [f64; N], b: [f64; N], s: f64| -> [f64; N] { std::array::from_fn(|i| a[i] + s * b[i]) };
     let k1 = f(y);
     let k2 = f(add(y, k1, h / 2.0));
     let k3 = f(add(y, k2, h / 2.0));

@@ -221,8 +221,12 @@ pub fn check_committed<M: Model>(root: &std::path::Path, id: &str) {
         std::fs::write(&path, &rendered).expect("writing the model description");
         return;
     }
-    let committed = std::fs::read_to_string(&path)
-        .unwrap_or_else(|e| panic!("{}: {e} (run with ARCC_BLESS=1 to write it)", path.display()));
+    let committed = std::fs::read_to_string(&path).unwrap_or_else(|e| {
+        panic!(
+            "{}: {e} (run with ARCC_BLESS=1 to write it)",
+            path.display()
+        )
+    });
     for (n, (a, b)) in committed.lines().zip(rendered.lines()).enumerate() {
         assert_eq!(
             a,

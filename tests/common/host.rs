@@ -37,7 +37,8 @@ pub fn callbacks(log: &Log) -> fmi2CallbackFunctions {
         *const c_char,
     );
     // SAFETY: see `collect` for the calling-convention argument.
-    let logger: fmi2CallbackLogger = unsafe { std::mem::transmute::<Option<Fixed>, fmi2CallbackLogger>(Some(collect)) };
+    let logger: fmi2CallbackLogger =
+        unsafe { std::mem::transmute::<Option<Fixed>, fmi2CallbackLogger>(Some(collect)) };
     fmi2CallbackFunctions {
         logger,
         allocate_memory: None,

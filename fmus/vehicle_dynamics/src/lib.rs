@@ -72,13 +72,17 @@ impl Model for VehicleDynamics {
     }
 
     fn initialize(&mut self, values: &Values, start_time_s: f64) -> Result<(), ModelError> {
-        let vehicle = Vehicle::new(params(values), start_time_s).map_err(|e| ModelError::Error(e.to_string()))?;
+        let vehicle = Vehicle::new(params(values), start_time_s)
+            .map_err(|e| ModelError::Error(e.to_string()))?;
         self.vehicle = Some(vehicle);
         Ok(())
     }
 
     fn update_outputs(&mut self, v: &mut Values) -> Result<(), ModelError> {
-        let nav = self.vehicle()?.navigation().map_err(|e| ModelError::Error(e.to_string()))?;
+        let nav = self
+            .vehicle()?
+            .navigation()
+            .map_err(|e| ModelError::Error(e.to_string()))?;
         v.set_real(Vr::altitude_m, nav.altitude_m);
         v.set_real(Vr::latitude_rad, nav.latitude_rad);
         v.set_real(Vr::longitude_rad, nav.longitude_rad);
@@ -116,7 +120,9 @@ impl Model for VehicleDynamics {
 
     fn do_step(&mut self, values: &Values, time_s: f64, step_s: f64) -> Result<(), ModelError> {
         let u = inputs(values);
-        self.vehicle()?.step(&u, time_s, step_s).map_err(|e| ModelError::Error(e.to_string()))
+        self.vehicle()?
+            .step(&u, time_s, step_s)
+            .map_err(|e| ModelError::Error(e.to_string()))
     }
 }
 

@@ -14,7 +14,15 @@ fn instance(log: &Log, name: &str) -> fmi2Component {
     let name = cstr(name);
     let guid = cstr(VehicleDynamics::GUID);
     let c = unsafe {
-        fmi2Instantiate(name.as_ptr(), fmi2CoSimulation, guid.as_ptr(), std::ptr::null(), &cb, 0, 0)
+        fmi2Instantiate(
+            name.as_ptr(),
+            fmi2CoSimulation,
+            guid.as_ptr(),
+            std::ptr::null(),
+            &cb,
+            0,
+            0,
+        )
     };
     assert!(!c.is_null());
     c
@@ -25,10 +33,17 @@ use vehicle_dynamics::fmi2_exports::*;
 unsafe fn setup(c: fmi2Component, in_flight: bool) {
     assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
     if in_flight {
-        let vr = [Vr::initial_altitude_m as u32, Vr::initial_speed_m_s as u32, Vr::initial_flight_path_angle_rad as u32];
+        let vr = [
+            Vr::initial_altitude_m as u32,
+            Vr::initial_speed_m_s as u32,
+            Vr::initial_flight_path_angle_rad as u32,
+        ];
         let val = [30e3, 1200.0, 0.1];
         assert_eq!(fmi2SetReal(c, vr.as_ptr(), 3, val.as_ptr()), fmi2OK);
-        assert_eq!(fmi2SetBoolean(c, &(Vr::start_in_flight as u32), 1, &fmi2True), fmi2OK);
+        assert_eq!(
+            fmi2SetBoolean(c, &(Vr::start_in_flight as u32), 1, &fmi2True),
+            fmi2OK
+        );
     }
     assert_eq!(fmi2EnterInitializationMode(c), fmi2OK);
     assert_eq!(fmi2ExitInitializationMode(c), fmi2OK);
@@ -44,7 +59,12 @@ unsafe fn outputs(c: fmi2Component) -> [f64; 4] {
 }
 
 unsafe fn drive(c: fmi2Component, t: f64, h: f64) {
-    let vr = [Vr::thrust_axial_n as u32, Vr::lift_n as u32, Vr::aero_moment_nm as u32, Vr::propellant_flow_kg_s as u32];
+    let vr = [
+        Vr::thrust_axial_n as u32,
+        Vr::lift_n as u32,
+        Vr::aero_moment_nm as u32,
+        Vr::propellant_flow_kg_s as u32,
+    ];
     let val = [2.0e6 + 1e4 * t, 3.0e6, 1.0e5 * (t * 0.3).sin(), 300.0];
     assert_eq!(fmi2SetReal(c, vr.as_ptr(), 4, val.as_ptr()), fmi2OK);
     assert_eq!(fmi2DoStep(c, t, h, 0), fmi2OK);
@@ -67,7 +87,10 @@ fn fmu_state_round_trip_is_bit_exact() {
         let mut size = 0;
         assert_eq!(fmi2SerializedFMUstateSize(c, s, &mut size), fmi2OK);
         let mut bytes = vec![0 as fmi2Byte; size];
-        assert_eq!(fmi2SerializeFMUstate(c, s, bytes.as_mut_ptr(), size), fmi2OK);
+        assert_eq!(
+            fmi2SerializeFMUstate(c, s, bytes.as_mut_ptr(), size),
+            fmi2OK
+        );
         let mut first = Vec::new();
         for k in 100..200 {
             drive(c, k as f64 * h, h);
@@ -76,7 +99,10 @@ fn fmu_state_round_trip_is_bit_exact() {
         for restore_from_bytes in [false, true] {
             if restore_from_bytes {
                 let mut s2: fmi2FMUstate = null_mut();
-                assert_eq!(fmi2DeSerializeFMUstate(c, bytes.as_ptr(), size, &mut s2), fmi2OK);
+                assert_eq!(
+                    fmi2DeSerializeFMUstate(c, bytes.as_ptr(), size, &mut s2),
+                    fmi2OK
+                );
                 assert_eq!(fmi2SetFMUstate(c, s2), fmi2OK);
                 fmi2FreeFMUstate(c, &mut s2);
             } else {
@@ -86,7 +112,12 @@ fn fmu_state_round_trip_is_bit_exact() {
                 drive(c, k as f64 * h, h);
                 let again = outputs(c);
                 for j in 0..4 {
-                    assert_eq!(again[j].to_bits(), first[i][j].to_bits(), "step {k}, {:?}", OUT[j]);
+                    assert_eq!(
+                        again[j].to_bits(),
+                        first[i][j].to_bits(),
+                        "step {k}, {:?}",
+                        OUT[j]
+                    );
                 }
             }
         }
@@ -122,7 +153,10 @@ fn two_instances_are_independent() {
         assert_eq!(outputs(a), solo);
         let on_ground = {
             let mut x = 0;
-            assert_eq!(fmi2GetBoolean(b, &(Vr::on_ground as u32), 1, &mut x), fmi2OK);
+            assert_eq!(
+                fmi2GetBoolean(b, &(Vr::on_ground as u32), 1, &mut x),
+                fmi2OK
+            );
             x
         };
         assert_eq!(on_ground, fmi2True);
