@@ -1,29 +1,29 @@
-//! Constants of the U.S. Standard Atmosphere 1976 (NOAA-S/T 76-1562, Part 1, Tables 2 and 3).
+//! Adopted constants of the U.S. Standard Atmosphere 1976 (NOAA-S/T 76-1562, Part 1).
 //!
 //! The standard works in kilomoles; so does this module internally. Values are the standard's,
 //! not CODATA's, so that the tables are reproduced.
 
-/// Standard sea-level gravity g0 (m/s²), Table 2.
+/// Standard sea-level gravity g0 (m/s²).
 pub const G0_M_S2: f64 = 9.80665;
-/// Effective Earth radius r0 for geopotential altitude (m), Table 2.
+/// Effective Earth radius r0 for geopotential altitude (m).
 pub const R0_M: f64 = 6_356_766.0;
-/// Universal gas constant R* (J/(kmol·K)), Table 2.
+/// Universal gas constant R* (J/(kmol·K)).
 pub const R_STAR_J_KMOL_K: f64 = 8_314.32;
-/// Sea-level mean molar mass M0 (kg/kmol), Table 3.
+/// Sea-level mean molar mass M0 (kg/kmol).
 pub const M0_KG_KMOL: f64 = 28.9644;
-/// Boltzmann constant k (J/K), Table 2.
+/// Boltzmann constant k (J/K).
 pub const BOLTZMANN_J_K: f64 = 1.380_622e-23;
-/// Avogadro constant N_A (1/kmol), Table 2.
+/// Avogadro constant N_A (1/kmol).
 pub const AVOGADRO_PER_KMOL: f64 = 6.022_169e26;
-/// Ratio of specific heats γ used for the speed of sound, Table 2.
+/// Ratio of specific heats γ used for the speed of sound.
 pub const GAMMA: f64 = 1.4;
-/// Sutherland constant β (kg/(s·m·K^½)), Table 2.
+/// Sutherland constant β (kg/(s·m·K^½)).
 pub const SUTHERLAND_BETA: f64 = 1.458e-6;
-/// Sutherland temperature S (K), Table 2.
+/// Sutherland temperature S (K).
 pub const SUTHERLAND_S_K: f64 = 110.4;
-/// Sea-level pressure P0 (Pa), Table 2.
+/// Sea-level pressure P0 (Pa).
 pub const P0_PA: f64 = 101_325.0;
-/// Sea-level temperature T0 (K), Table 2.
+/// Sea-level temperature T0 (K).
 pub const T0_K: f64 = 288.15;
 
 /// Lowest geometric altitude of the standard (m).
@@ -33,7 +33,7 @@ pub const Z7_M: f64 = 86_000.0;
 /// Highest geometric altitude of the standard (m).
 pub const Z_MAX_M: f64 = 1_000_000.0;
 
-/// Gravity at geometric altitude z (m/s²), inverse square with r0 (Eq. 17).
+/// Gravity at geometric altitude z (m/s²), inverse square with r0.
 #[inline]
 pub fn gravity_m_s2(z_m: f64) -> f64 {
     let ratio = R0_M / (R0_M + z_m);
@@ -41,13 +41,13 @@ pub fn gravity_m_s2(z_m: f64) -> f64 {
 }
 
 /// Speed of sound sqrt(γ R* T / M) (m/s) for kinetic temperature T and molar mass M
-/// (kg/kmol), Eq. 50.
+/// (kg/kmol).
 #[inline]
 pub fn speed_of_sound_m_s(temperature_k: f64, molar_mass_kg_kmol: f64) -> f64 {
     (GAMMA * R_STAR_J_KMOL_K * temperature_k / molar_mass_kg_kmol).sqrt()
 }
 
-/// Dynamic viscosity by Sutherland's law β T^{3/2} / (T + S) (Pa·s), Eq. 51.
+/// Dynamic viscosity by Sutherland's law β T^{3/2} / (T + S) (Pa·s).
 #[inline]
 pub fn sutherland_viscosity_pa_s(temperature_k: f64) -> f64 {
     SUTHERLAND_BETA * temperature_k * temperature_k.sqrt() / (temperature_k + SUTHERLAND_S_K)

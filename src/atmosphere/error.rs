@@ -18,4 +18,12 @@ pub enum AtmosphereError {
         /// The altitude given (m).
         altitude_m: f64,
     },
+    /// The species number densities are defined only from 86 to 1000 km.
+    #[error(
+        "altitude_m = {altitude_m} m is outside 86000..=1000000 m, where USSA 1976 gives species number densities"
+    )]
+    OutsideUpperRange {
+        /// The altitude given (m).
+        altitude_m: f64,
+    },
 }

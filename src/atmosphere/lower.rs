@@ -66,8 +66,8 @@ fn layers() -> &'static [Layer; 7] {
     })
 }
 
-/// Molecular-scale temperature and pressure at geopotential height h inside a layer (Eqs.
-/// 23, 33a, 33b).
+/// Molecular-scale temperature and pressure at geopotential height h inside a layer: linear
+/// T_M, and the hydrostatic pressure of a gradient or an isothermal layer.
 #[inline]
 fn layer_tm_p(layer: &Layer, h_m: f64) -> (f64, f64) {
     let dh_m = h_m - layer.h_base_m;
@@ -81,7 +81,7 @@ fn layer_tm_p(layer: &Layer, h_m: f64) -> (f64, f64) {
     }
 }
 
-/// Geopotential altitude H (m') of geometric altitude z (m), Eq. 18.
+/// Geopotential altitude H (m') of geometric altitude z (m), H = r0 z / (r0 + z).
 #[inline]
 pub fn geopotential_m(z_m: f64) -> f64 {
     R0_M * z_m / (R0_M + z_m)
@@ -115,9 +115,9 @@ pub fn lower_atmosphere(z_m: f64) -> AtmosphereState {
     AtmosphereState {
         temperature_k,
         pressure_pa,
-        // ρ = P M0 / (R* T_M) (Eq. 42), identical to P M / (R* T).
+        // ρ = P M0 / (R* T_M), identical to P M / (R* T).
         density_kg_m3: pressure_pa * M0_KG_KMOL / (R_STAR_J_KMOL_K * tm_k),
-        // The standard's Eq. 50 uses T_M and M0; T/M is the same ratio.
+        // The standard's sound-speed formula uses T_M and M0; T/M is the same ratio.
         speed_of_sound_m_s: speed_of_sound_m_s(tm_k, M0_KG_KMOL),
         dynamic_viscosity_pa_s: sutherland_viscosity_pa_s(temperature_k),
         molar_mass_kg_mol: molar_mass_kg_kmol * 1e-3,

@@ -9,10 +9,10 @@
 //!   densities of N2, O, O2, Ar, He and H from its diffusion equations, integrated once into a
 //!   table and interpolated (see `upper`).
 //!
-//! Speed of sound: the standard tabulates it only to 86 km (Eq. 50). Above, this module
+//! Speed of sound: the standard tabulates it only to 86 km. Above, this module
 //! defines it as sqrt(γ R* T / M) with γ = 1.4 and the local mean molar mass M, which is a
 //! convention, not part of the standard (the gas is neither in equilibrium nor a continuum
-//! there). Viscosity: Sutherland's law (Eq. 51) throughout; the standard itself says it is only
+//! there). Viscosity: Sutherland's law throughout; the standard itself says it is only
 //! meaningful below 86 km.
 //!
 //! ```
@@ -24,6 +24,10 @@ mod constants;
 mod error;
 mod lower;
 mod upper;
+mod upper_diffusion;
+mod upper_species;
+mod upper_table;
+mod upper_temperature;
 
 pub use constants::{
     gravity_m_s2, AVOGADRO_PER_KMOL, BOLTZMANN_J_K, G0_M_S2, M0_KG_KMOL, R0_M, R_STAR_J_KMOL_K,
@@ -31,6 +35,7 @@ pub use constants::{
 };
 pub use error::AtmosphereError;
 pub use lower::geopotential_m;
+pub use upper_species::{N_SPECIES, SPECIES_NAMES};
 
 /// State of the atmosphere at one geometric altitude.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
@@ -94,4 +99,17 @@ pub fn ussa1976_extended(altitude_m: f64) -> Result<AtmosphereState, AtmosphereE
         });
     }
     ussa1976(altitude_m)
+}
+
+/// Number densities (1/m³) of N2, O, O2, Ar, He and H (the order of [`SPECIES_NAMES`]) at
+/// geometric altitude z, 86 km ≤ z ≤ 1000 km, from the standard's diffusion equations. H is
+/// zero below 150 km, as in the standard.
+///
+/// # Errors
+/// [`AtmosphereError::OutsideUpperRange`] outside 86-1000 km (or NaN).
+pub fn ussa1976_number_densities(altitude_m: f64) -> Result<[f64; N_SPECIES], AtmosphereError> {
+    if !(Z7_M..=Z_MAX_M).contains(&altitude_m) {
+        return Err(AtmosphereError::OutsideUpperRange { altitude_m });
+    }
+    Ok(upper::upper_number_densities(altitude_m))
 }
