@@ -18,15 +18,17 @@ pub const LN_N_TOTAL: usize = N_SPECIES;
 pub const LN_RHO: usize = N_SPECIES + 1;
 
 /// Node spacing (m) from 86 to 150 km and from 150 to 1000 km, and Runge-Kutta steps per
-/// interval. The default spacing interpolates to better than 1e-7 in ln n (see the tests).
+/// interval. The default spacing integrates and interpolates to better than 1e-6 in ln n (see the tests).
 pub const DEFAULT_SPACING_M: (f64, f64) = (200.0, 2_000.0);
 const DEFAULT_SUBSTEPS: usize = 4;
 
-/// One table node: ln-values and their z-derivatives from below and from above (they differ
-/// only at 100 km, where M0 hands over to the species' own molar masses).
+/// One table node: ln-values and their z-derivatives as seen from the interval below and from
+/// the one above. They differ only at 100 km, where M0 hands over to the species' own molar
+/// masses (a slope change), and at 150 km, where H starts (a jump of about 1e-6 in n).
 #[derive(Clone, Copy, Debug)]
 struct Node {
-    value: [f64; N_QUANTITIES],
+    value_below: [f64; N_QUANTITIES],
+    value_above: [f64; N_QUANTITIES],
     slope_below: [f64; N_QUANTITIES],
     slope_above: [f64; N_QUANTITIES],
 }
@@ -98,20 +100,22 @@ impl UpperTable {
         let nodes = (0..n_nodes)
             .map(|j| {
                 let z_m = z_of(j);
-                let with_h = j >= intervals_low;
-                let slopes = |diffusive: bool| {
+                let side = |above: bool| {
+                    let diffusive = if above { z_m + 1.0 } else { z_m - 1.0 } > Z_MIXED_M;
                     let dy = heavy_rhs(z_m, &heavy[j], diffusive);
-                    let dn_h = if with_h {
-                        hydrogen_rhs(z_m, n_h[j], &heavy[j])
+                    let with_h = j > intervals_low || (j == intervals_low && above);
+                    let (n, dn) = if with_h {
+                        (n_h[j], hydrogen_rhs(z_m, n_h[j], &heavy[j]))
                     } else {
-                        0.0
+                        (0.0, 0.0)
                     };
-                    node_quantities(&heavy[j], n_h[j], &dy, dn_h)
+                    node_quantities(&heavy[j], n, &dy, dn)
                 };
-                let (value, slope_below) = slopes(z_m - 1.0 > Z_MIXED_M);
-                let (_, slope_above) = slopes(z_m + 1.0 > Z_MIXED_M);
+                let (value_below, slope_below) = side(false);
+                let (value_above, slope_above) = side(true);
                 Node {
-                    value,
+                    value_below,
+                    value_above,
                     slope_below,
                     slope_above,
                 }
@@ -137,9 +141,9 @@ impl UpperTable {
         hermite(
             (z_m - z0_m) / h_m,
             h_m,
-            a.value[q],
+            a.value_above[q],
             a.slope_above[q],
-            b.value[q],
+            b.value_below[q],
             b.slope_below[q],
         )
     }
@@ -210,4 +214,45 @@ fn hermite(t: f64, h_m: f64, y0: f64, m0: f64, y1: f64, m1: f64) -> f64 {
         + (t3 - 2.0 * t2 + t) * h_m * m0
         + (-2.0 * t3 + 3.0 * t2) * y1
         + (t3 - t2) * h_m * m1
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The default table against one with half the spacing and twice the Runge-Kutta steps per
+    /// node, at all of the fine table's nodes (half of them midpoints of the default intervals,
+    /// where Hermite interpolation errs most). Both integration and interpolation error must be
+    /// below 1e-6 in ln n and ln ρ (measured 3e-7), far under the 1 % the upper model is checked to.
+    #[test]
+    fn regress_table_converged_in_spacing_and_steps() {
+        let coarse = table();
+        let (a, b) = DEFAULT_SPACING_M;
+        let fine = UpperTable::build((a / 2.0, b / 2.0), 2 * DEFAULT_SUBSTEPS);
+        let mut worst = 0.0_f64;
+        for j in 0..fine.nodes.len() - 1 {
+            let (_, z0_m, h_m) = fine.interval_of_node(j);
+            for q in [LN_N_TOTAL, LN_RHO, 0, 1, 2, 3, 4] {
+                let got = coarse.ln_quantity(q, z0_m + 1e-9 * h_m);
+                let want = fine.nodes[j].value_above[q];
+                worst = worst.max((got - want).abs());
+            }
+        }
+        assert!(worst < 1e-6, "worst ln error {worst:e}");
+    }
+
+    impl UpperTable {
+        fn interval_of_node(&self, j: usize) -> (usize, f64, f64) {
+            if j < self.intervals_low {
+                (j, Z7_M + j as f64 * self.spacing_low_m, self.spacing_low_m)
+            } else {
+                let k = j - self.intervals_low;
+                (
+                    j,
+                    Z_H_START_M + k as f64 * self.spacing_high_m,
+                    self.spacing_high_m,
+                )
+            }
+        }
+    }
 }
