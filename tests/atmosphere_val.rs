@@ -27,7 +27,7 @@ const TABLE_I_LOWER: [Row; 9] = [
 ];
 
 /// Table I rows from 86 to 1000 km.
-const TABLE_I_UPPER: [Row; 13] = [
+const TABLE_I_UPPER: [Row; 16] = [
     (92_000.0, 186.96, 1.2887e-1, 2.393e-6),
     (100_000.0, 195.08, 3.2011e-2, 5.604e-7),
     (110_000.0, 240.00, 7.1042e-3, 9.708e-8),
@@ -39,7 +39,10 @@ const TABLE_I_UPPER: [Row; 13] = [
     (300_000.0, 976.01, 8.7704e-6, 1.916e-11),
     (400_000.0, 995.83, 1.4518e-6, 2.803e-12),
     (500_000.0, 999.24, 3.0236e-7, 5.215e-13),
+    (600_000.0, 999.85, 8.2130e-8, 1.137e-13),
     (700_000.0, 999.97, 3.1908e-8, 3.070e-14),
+    (800_000.0, 999.99, 1.7036e-8, 1.136e-14),
+    (900_000.0, 1000.00, 1.0873e-8, 5.759e-15),
     (1_000_000.0, 1000.00, 7.5138e-9, 3.561e-15),
 ];
 
@@ -76,7 +79,7 @@ fn val_ussa1976_tables_lower_table_i() {
 /// Table I from 92 to 1000 km. Tolerance 1 %: the standard integrated its diffusion equations
 /// numerically with its own step sizes, and the tables give 4-5 digits; our independent
 /// integration (Runge-Kutta 4, cubic Hermite interpolation) is not expected to reproduce that
-/// arithmetic exactly. Measured agreement is about 3e-4 or better (see docs/atmosphere.md).
+/// arithmetic exactly. Measured agreement is 2e-4 or better (see docs/atmosphere.md).
 #[test]
 fn val_ussa1976_tables_upper_table_i() {
     for row in &TABLE_I_UPPER {

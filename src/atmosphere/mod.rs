@@ -16,7 +16,8 @@
 //! meaningful below 86 km.
 //!
 //! ```
-//! let s = arcc::atmosphere::ussa1976(11_000.0).unwrap();
+//! // 20 km geometric lies in the isothermal layer of 216.65 K (11-20 km geopotential).
+//! let s = arcc::atmosphere::ussa1976(20_000.0).unwrap();
 //! assert!((s.temperature_k - 216.65).abs() < 1e-9);
 //! ```
 

@@ -19,7 +19,10 @@
 //! dn_H/dz = -n_H [(1 + α_H)(1/T) dT/dz + g M_H/(R* T)] - φ / D_H,
 //!
 //! the derivative of the standard's flux solution anchored at n_H(500 km); D_H uses the sum of
-//! the five heavy species.
+//! the five heavy species. The flux term acts from 150 to 500 km only; above 500 km H is in
+//! diffusive equilibrium from its 500 km value. That is what the published tables were computed
+//! with: with the flux term kept above 500 km, the pressure at 1000 km comes out 3.2e-4 below
+//! Table I (7.5114e-9 against 7.5138e-9 Pa), without it 5e-5 below (measured).
 
 use super::constants::{gravity_m_s2, M0_KG_KMOL, R_STAR_J_KMOL_K};
 use super::upper_species::{
@@ -82,16 +85,20 @@ pub fn heavy_rhs(z_m: f64, y: &Heavy, diffusive: bool) -> Heavy {
     out
 }
 
-/// dn_H/dz (1/m⁴) at z, given n_H and the heavy species' ln n (z ≥ 150 km, K = 0).
-pub fn hydrogen_rhs(z_m: f64, n_h_per_m3: f64, heavy: &Heavy) -> f64 {
+/// dn_H/dz (1/m⁴) at z, given n_H and the heavy species' ln n (z ≥ 150 km, K = 0);
+/// `with_flux` selects the side of 500 km (true: below, where the escape flux acts).
+pub fn hydrogen_rhs(z_m: f64, n_h_per_m3: f64, heavy: &Heavy, with_flux: bool) -> f64 {
     let (t_k, dt_dz_k_m) = temperature_and_gradient(z_m);
     let g_m_s2 = gravity_m_s2(z_m);
+    let equilibrium = -n_h_per_m3
+        * ((1.0 + ALPHA[H]) * dt_dz_k_m / t_k
+            + g_m_s2 * MOLAR_MASS_KG_KMOL[H] / (R_STAR_J_KMOL_K * t_k));
+    if !with_flux {
+        return equilibrium;
+    }
     let background_per_m3: f64 = heavy.iter().map(|y| y.exp()).sum();
     let d_h_m2_s = molecular_diffusion_m2_s(H, background_per_m3, t_k);
-    -n_h_per_m3
-        * ((1.0 + ALPHA[H]) * dt_dz_k_m / t_k
-            + g_m_s2 * MOLAR_MASS_KG_KMOL[H] / (R_STAR_J_KMOL_K * t_k))
-        - PHI_H_PER_M2_S / d_h_m2_s
+    equilibrium - PHI_H_PER_M2_S / d_h_m2_s
 }
 
 /// One classical Runge-Kutta step of the heavy species from z to z + h; the 100 km switch is
@@ -117,9 +124,11 @@ pub fn heavy_step(z_m: f64, y: &Heavy, h_m: f64) -> Heavy {
 }
 
 /// One Runge-Kutta step of (heavy species, n_H) together from z to z + h (h may be negative),
-/// above 150 km where the heavy species are purely diffusive.
+/// above 150 km where the heavy species are purely diffusive; the 500 km switch of the flux
+/// term is taken at the step's midpoint, so steps must not straddle 500 km.
 pub fn hydrogen_step(z_m: f64, y: &Heavy, n_h_per_m3: f64, h_m: f64) -> (Heavy, f64) {
-    let rhs = |z: f64, y: &Heavy, n: f64| (heavy_rhs(z, y, true), hydrogen_rhs(z, n, y));
+    let with_flux = z_m + 0.5 * h_m < Z_H_ANCHOR_M;
+    let rhs = |z: f64, y: &Heavy, n: f64| (heavy_rhs(z, y, true), hydrogen_rhs(z, n, y, with_flux));
     let add = |a: &Heavy, k: &Heavy, s: f64| -> Heavy {
         let mut r = *a;
         for (ri, ki) in r.iter_mut().zip(k) {

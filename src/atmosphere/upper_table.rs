@@ -24,7 +24,8 @@ const DEFAULT_SUBSTEPS: usize = 4;
 
 /// One table node: ln-values and their z-derivatives as seen from the interval below and from
 /// the one above. They differ only at 100 km, where M0 hands over to the species' own molar
-/// masses (a slope change), and at 150 km, where H starts (a jump of about 1e-6 in n).
+/// masses (a slope change), at 150 km, where H starts (a jump of about 1e-6 in n), and at
+/// 500 km, where the H escape flux ends (a slope change of ln n_H).
 #[derive(Clone, Copy, Debug)]
 struct Node {
     value_below: [f64; N_QUANTITIES],
@@ -105,7 +106,8 @@ impl UpperTable {
                     let dy = heavy_rhs(z_m, &heavy[j], diffusive);
                     let with_h = j > intervals_low || (j == intervals_low && above);
                     let (n, dn) = if with_h {
-                        (n_h[j], hydrogen_rhs(z_m, n_h[j], &heavy[j]))
+                        let with_flux = if above { z_m + 1.0 } else { z_m - 1.0 } < Z_H_ANCHOR_M;
+                        (n_h[j], hydrogen_rhs(z_m, n_h[j], &heavy[j], with_flux))
                     } else {
                         (0.0, 0.0)
                     };
