@@ -79,7 +79,8 @@ fn val_ussa1976_tables_lower_table_i() {
 /// Table I from 92 to 1000 km. Tolerance 1 %: the standard integrated its diffusion equations
 /// numerically with its own step sizes, and the tables give 4-5 digits; our independent
 /// integration (Runge-Kutta 4, cubic Hermite interpolation) is not expected to reproduce that
-/// arithmetic exactly. Measured agreement is 2e-4 or better (see docs/atmosphere.md).
+/// arithmetic exactly. Measured agreement is 3e-4 or better, within the 4-digit rounding of the
+/// densities (see docs/atmosphere.md).
 #[test]
 fn val_ussa1976_tables_upper_table_i() {
     for row in &TABLE_I_UPPER {
