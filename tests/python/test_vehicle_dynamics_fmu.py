@@ -27,8 +27,11 @@ def compare(fmu_result, core):
     assert len(fmu_result) == len(core)
     np.testing.assert_allclose(fmu_result["time"], core["time"], rtol=0, atol=1e-9)
     for col in COLUMNS:
-        # Same code, same inputs, same steps: only the CSV's 17 significant digits differ.
-        np.testing.assert_allclose(fmu_result[col], core[col], rtol=1e-12, atol=1e-9, err_msg=col)
+        # Same code, same inputs, same steps. What may differ: fmpy's communication times
+        # (accumulated, so ulps off n*h, which rotates the Earth by ~1e-16 rad) and the CSV's
+        # 17 digits. Altitude is a difference of two ~6.4e6 m numbers, so its absolute floor
+        # is 1e-12 of the Earth's radius: 1e-5 m.
+        np.testing.assert_allclose(fmu_result[col], core[col], rtol=1e-12, atol=1e-5, err_msg=col)
 
 
 def test_ballistic_coast_matches_rust_core(tmp_path):
