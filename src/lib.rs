@@ -11,4 +11,5 @@
 pub mod cli;
 pub mod fmi2;
 pub mod packaging;
+pub mod thermo;
 pub mod units;
