@@ -3,7 +3,10 @@
 
 use clap::{Parser, Subcommand};
 
+mod equilibrium;
 mod package;
+mod rocket;
+mod thermo_json;
 
 /// arcc-cosim: ARCC spaceplane ascent as FMI 2.0 co-simulation units.
 #[derive(Debug, Parser)]
@@ -19,11 +22,17 @@ pub struct Cli {
 pub enum Command {
     /// Build the FMU crates in release and write target/fmu/<id>.fmu.
     Package(package::Args),
+    /// LO2/LH2 rocket performance: chamber, throat, exit, c*, Cf and Isp.
+    Rocket(rocket::Args),
+    /// Chemical equilibrium of an H/O/N/Ar mixture at (T,p), (h,p) or (s,p).
+    Equilibrium(equilibrium::Args),
 }
 
 /// Runs one parsed command line.
 pub fn run(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
         Command::Package(a) => package::run(a),
+        Command::Rocket(a) => rocket::run(a),
+        Command::Equilibrium(a) => equilibrium::run(a),
     }
 }
