@@ -40,7 +40,7 @@ pub fn frozen_tp(
     let p = positive("pressure_pa", pressure_pa)?;
     let (it, active) = iterate_of(composition, t);
     check_range(&active, t)?;
-    Ok(EquilibriumState::from_iterate(&it, &active, p, 0, false))
+    Ok(EquilibriumState::from_iterate(&it, &active, t, p, 0, false))
 }
 
 /// Solves `f(T) = target` for T with f' = cp/T (enthalpy) or cp/T·T (entropy) by Newton.

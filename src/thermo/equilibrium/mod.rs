@@ -81,9 +81,14 @@ fn solve(
         }
         Err(e) => return Err(e),
     };
-    check_range(&active, it.ln_t.exp())?;
+    // A fixed T is used as given (exp(ln T) may differ from it in the last bit).
+    let t_k = match constraint {
+        Constraint::Tp(t) => t,
+        _ => it.ln_t.exp(),
+    };
+    check_range(&active, t_k)?;
     Ok(EquilibriumState::from_iterate(
-        &it, &active, p, iterations, true,
+        &it, &active, t_k, p, iterations, true,
     ))
 }
 

@@ -60,11 +60,11 @@ impl EquilibriumState {
     pub(crate) fn from_iterate(
         it: &Iterate,
         active: &Active,
+        t_k: f64,
         p_pa: f64,
         iterations: usize,
         equilibrium: bool,
     ) -> EquilibriumState {
-        let t_k = it.ln_t.exp();
         let mut n = [0.0; N_SPECIES];
         for j in 0..N_SPECIES {
             if active.species[j] {
