@@ -7,6 +7,9 @@
 //! carried as logarithms, so trace species never underflow: a species is kept at no less than
 //! `LN_X_FLOOR` (mole fraction 1e-300) below the total.
 
+// The Newton sums index several parallel arrays (species × elements) by the same index.
+#![allow(clippy::needless_range_loop)]
+
 use super::super::data::{N_SPECIES, SPECIES};
 use super::super::error::ThermoError;
 use super::super::species::{N_ELEMENTS, P_REF_PA, R_J_MOL_K};

@@ -1,6 +1,9 @@
 //! The result of an equilibrium (or frozen) solve, with the equilibrium derivatives of
 //! NASA RP-1311 section 2.5 (eqs. 2.50-2.59: (∂lnV/∂lnT)_p, (∂lnV/∂lnp)_T, cp, γs).
 
+// The Newton sums index several parallel arrays (species × elements) by the same index.
+#![allow(clippy::needless_range_loop)]
+
 use super::super::data::{N_SPECIES, SPECIES};
 use super::super::mixture::{frozen_properties, ElementBudget};
 use super::super::species::{species_names, N_ELEMENTS, R_J_MOL_K};
