@@ -5,6 +5,7 @@ use crate::thermo::{equilibrium_hp, equilibrium_sp, equilibrium_tp, h2_air_react
 
 /// Arguments of `arcc equilibrium`.
 #[derive(Debug, clap::Args)]
+#[command(allow_negative_numbers = true)]
 pub struct Args {
     /// Temperature, K (a (T,p) problem).
     #[arg(long, conflicts_with_all = ["hp", "sp"])]

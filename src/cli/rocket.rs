@@ -6,6 +6,7 @@ use serde_json::{json, Value};
 
 /// Arguments of `arcc rocket`.
 #[derive(Debug, clap::Args)]
+#[command(allow_negative_numbers = true)]
 pub struct Args {
     /// Chamber pressure, bar.
     #[arg(long)]
