@@ -93,11 +93,13 @@ fn temperatures_outside_the_data_are_rejected() {
 
 #[test]
 fn non_convergence_is_a_distinct_error() {
-    let e = ThermoError::NotConverged {
-        problem: "HP",
-        iterations: 200,
-        residual: 1.0,
-    };
+    // 3e8 J/kg would need a gas far above any temperature the iteration allows (9000 K), so
+    // the Newton corrections never shrink: the solver must say so, not return a state.
+    let e = equilibrium_hp(&water(), 3.0e8, 1e5, None).unwrap_err();
+    assert!(
+        matches!(e, ThermoError::NotConverged { problem: "HP", .. }),
+        "{e}"
+    );
     assert!(e.is_convergence_failure());
     let range = equilibrium_tp(&water(), 7000.0, 1e5, None).unwrap_err();
     assert!(!range.is_convergence_failure());
