@@ -14,4 +14,5 @@ pub mod dynamics;
 pub mod fmi2;
 pub mod packaging;
 pub mod plot;
+pub mod thermo;
 pub mod units;

@@ -4,7 +4,10 @@
 use clap::{Parser, Subcommand};
 
 mod atmosphere;
+mod equilibrium;
 mod package;
+mod rocket;
+mod thermo_json;
 
 /// arcc-cosim: ARCC spaceplane ascent as FMI 2.0 co-simulation units.
 #[derive(Debug, Parser)]
@@ -22,6 +25,10 @@ pub enum Command {
     Package(package::Args),
     /// The U.S. Standard Atmosphere 1976 at one geometric altitude.
     Atmosphere(atmosphere::Args),
+    /// LO2/LH2 rocket performance: chamber, throat, exit, c*, Cf and Isp.
+    Rocket(rocket::Args),
+    /// Chemical equilibrium of an H/O/N/Ar mixture at (T,p), (h,p) or (s,p).
+    Equilibrium(equilibrium::Args),
 }
 
 /// Runs one parsed command line.
@@ -29,5 +36,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
         Command::Package(a) => package::run(a),
         Command::Atmosphere(a) => atmosphere::run(a),
+        Command::Rocket(a) => rocket::run(a),
+        Command::Equilibrium(a) => equilibrium::run(a),
     }
 }
