@@ -1,8 +1,10 @@
 //! FMU packaging: `target/fmu/<id>.fmu` = `modelDescription.xml` (from
 //! `modeldescriptions/<id>.xml`) + `binaries/linux64/<id>.so` + `documentation/index.html`.
 //!
-//! The HTML page is written by the FMU crate's own test (it knows the variable table) to
-//! `target/fmu/doc/<id>.html`; packaging fails with a clear message when it is missing.
+//! The built library itself supplies the documentation page and the modelDescription it was
+//! compiled from (the non-FMI symbols `arcc_documentation_html` and `arcc_model_description`
+//! that [`crate::export_fmi2!`] adds); packaging refuses an FMU whose committed XML disagrees
+//! with its code.
 
 use anyhow::{bail, Context};
 use std::fs;
@@ -44,32 +46,68 @@ fn target_dir(root: &Path) -> PathBuf {
         .unwrap_or_else(|| root.join("target"))
 }
 
-/// The documentation page's path for `id`, written by the FMU crate's test.
-pub fn doc_path(root: &Path, id: &str) -> PathBuf {
-    target_dir(root)
-        .join("fmu")
-        .join("doc")
-        .join(format!("{id}.html"))
+/// Reads a NUL-terminated text that the FMU library returns from the symbol `name`.
+fn library_text(lib_path: &Path, name: &str) -> anyhow::Result<String> {
+    // SAFETY: loading our own freshly built FMU library, whose initialisers only set up Rust
+    // statics; the symbol has the signature `extern "C" fn() -> *const c_char`.
+    unsafe {
+        let lib = libloading::Library::new(lib_path)
+            .with_context(|| format!("loading {}", lib_path.display()))?;
+        let f: libloading::Symbol<unsafe extern "C" fn() -> *const std::ffi::c_char> =
+            lib.get(name.as_bytes()).with_context(|| {
+                format!(
+                    "{}: no symbol {name} (built with arcc::export_fmi2!?)",
+                    lib_path.display()
+                )
+            })?;
+        let p = f();
+        if p.is_null() {
+            bail!(
+                "{}: {name} returned NULL (rendering failed)",
+                lib_path.display()
+            );
+        }
+        Ok(std::ffi::CStr::from_ptr(p).to_string_lossy().into_owned())
+    }
+}
+
+/// Fails when the committed modelDescription differs from the one the library renders,
+/// naming the first differing line.
+fn check_description(
+    xml_path: &Path,
+    committed: &str,
+    rendered: &str,
+    id: &str,
+) -> anyhow::Result<()> {
+    match crate::fmi2::description::first_difference(committed, rendered) {
+        None => Ok(()),
+        Some((line, file, code)) => bail!(
+            "{} disagrees with the code of {id} at line {line}: file has {file:?}, code has \
+             {code:?}; if the code is right, run ARCC_BLESS=1 cargo test -p {id}",
+            xml_path.display()
+        ),
+    }
 }
 
 /// Zips the FMU `id` and returns its path.
 pub fn package(root: &Path, id: &str) -> anyhow::Result<PathBuf> {
     let xml = root.join("modeldescriptions").join(format!("{id}.xml"));
     let lib = target_dir(root).join("release").join(format!("lib{id}.so"));
-    let doc = doc_path(root, id);
-    let xml_text = fs::read(&xml).with_context(|| format!("reading {}", xml.display()))?;
+    let xml_text =
+        fs::read_to_string(&xml).with_context(|| format!("reading {}", xml.display()))?;
     let lib_bytes = fs::read(&lib).with_context(|| {
         format!(
             "reading {} (build it with cargo build --release -p {id})",
             lib.display()
         )
     })?;
-    let doc_text = fs::read(&doc).with_context(|| {
-        format!(
-            "reading {} (written by `cargo test -p {id}`)",
-            doc.display()
-        )
-    })?;
+    check_description(
+        &xml,
+        &xml_text,
+        &library_text(&lib, "arcc_model_description")?,
+        id,
+    )?;
+    let doc_text = library_text(&lib, "arcc_documentation_html")?;
     let out_dir = target_dir(root).join("fmu");
     fs::create_dir_all(&out_dir)?;
     let out = out_dir.join(format!("{id}.fmu"));
@@ -79,13 +117,32 @@ pub fn package(root: &Path, id: &str) -> anyhow::Result<PathBuf> {
         .compression_method(zip::CompressionMethod::Deflated)
         .unix_permissions(0o644);
     for (name, bytes) in [
-        ("modelDescription.xml".to_string(), &xml_text),
-        (format!("binaries/linux64/{id}.so"), &lib_bytes),
-        ("documentation/index.html".to_string(), &doc_text),
+        ("modelDescription.xml".to_string(), xml_text.as_bytes()),
+        (format!("binaries/linux64/{id}.so"), &lib_bytes[..]),
+        ("documentation/index.html".to_string(), doc_text.as_bytes()),
     ] {
         zip.start_file(name.as_str(), opts)?;
         zip.write_all(bytes)?;
     }
     zip.finish()?;
     Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_committed_description_that_differs_is_refused_with_the_line() {
+        let p = Path::new("modeldescriptions/x.xml");
+        assert!(check_description(p, "a\nb\n", "a\nb\n", "x").is_ok());
+        let e = check_description(p, "a\nb\n", "a\nc\n", "x")
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("x.xml disagrees with the code of x at line 2"),
+            "{e}"
+        );
+        assert!(e.contains("ARCC_BLESS=1"), "{e}");
+    }
 }

@@ -211,6 +211,19 @@ pub fn documentation_html<M: Model>() -> String {
     h
 }
 
+/// The first line (1-based) where two texts differ, with both versions of it.
+pub fn first_difference(committed: &str, rendered: &str) -> Option<(usize, String, String)> {
+    if committed == rendered {
+        return None;
+    }
+    let (a, b): (Vec<&str>, Vec<&str>) = (committed.lines().collect(), rendered.lines().collect());
+    let i = (0..a.len().max(b.len()))
+        .find(|&i| a.get(i) != b.get(i))
+        .unwrap_or(a.len().min(b.len()));
+    let get = |v: &[&str]| v.get(i).copied().unwrap_or("<end of file>").to_string();
+    Some((i + 1, get(&a), get(&b)))
+}
+
 /// Test helper for FMU crates: compares `modeldescriptions/<id>.xml` under `root` with the
 /// XML rendered from the code and panics with the first differing line. With `ARCC_BLESS=1`
 /// in the environment it writes the file instead.
@@ -227,31 +240,20 @@ pub fn check_committed<M: Model>(root: &std::path::Path, id: &str) {
             path.display()
         )
     });
-    for (n, (a, b)) in committed.lines().zip(rendered.lines()).enumerate() {
-        assert_eq!(
-            a,
-            b,
-            "{} line {} disagrees with the code (left: file, right: code); \
+    if let Some((line, file, code)) = first_difference(&committed, &rendered) {
+        panic!(
+            "{} line {line} disagrees with the code:\n  file: {file}\n  code: {code}\n\
              if the code is right, run ARCC_BLESS=1 cargo test -p {id}",
-            path.display(),
-            n + 1
+            path.display()
         );
     }
-    assert_eq!(
-        committed.lines().count(),
-        rendered.lines().count(),
-        "{} and the code differ in length",
-        path.display()
-    );
     for (i, v) in M::variables().iter().enumerate() {
-        if let Some(deps) = v.depends_on {
-            for d in deps {
-                assert!(
-                    M::variables().iter().any(|w| w.name == *d),
-                    "variable {i} `{}` depends on unknown `{d}`",
-                    v.name
-                );
-            }
+        for d in v.depends_on.unwrap_or(&[]) {
+            assert!(
+                M::variables().iter().any(|w| w.name == *d),
+                "variable {i} `{}` depends on unknown `{d}`",
+                v.name
+            );
         }
     }
 }

@@ -413,6 +413,21 @@ pub unsafe fn status<M: Model, T>(
     })
 }
 
+/// A text rendered once into `cell` (NULL if rendering panicked), for the `arcc_*` symbols
+/// that packaging reads from the built library.
+pub fn static_text(
+    cell: &'static std::sync::OnceLock<Option<std::ffi::CString>>,
+    render: fn() -> String,
+) -> *const c_char {
+    cell.get_or_init(|| {
+        guarded(render)
+            .ok()
+            .and_then(|t| std::ffi::CString::new(t).ok())
+    })
+    .as_ref()
+    .map_or(std::ptr::null(), |c| c.as_ptr())
+}
+
 /// Exports every FMI 2.0 co-simulation function for the model type given, with its C name.
 /// Use it once, in the FMU crate's `lib.rs`.
 #[macro_export]
@@ -427,6 +442,20 @@ macro_rules! export_fmi2 {
             use $crate::fmi2::{Call, VarType};
             type M = $model;
 
+            /// Not FMI: the modelDescription.xml rendered from the code, for packaging.
+            #[no_mangle]
+            pub extern "C" fn arcc_model_description() -> *const fmi2Char {
+                static TEXT: std::sync::OnceLock<Option<std::ffi::CString>> =
+                    std::sync::OnceLock::new();
+                x::static_text(&TEXT, $crate::fmi2::description::model_description::<M>)
+            }
+            /// Not FMI: the documentation page rendered from the code, for packaging.
+            #[no_mangle]
+            pub extern "C" fn arcc_documentation_html() -> *const fmi2Char {
+                static TEXT: std::sync::OnceLock<Option<std::ffi::CString>> =
+                    std::sync::OnceLock::new();
+                x::static_text(&TEXT, $crate::fmi2::description::documentation_html::<M>)
+            }
             #[no_mangle]
             pub extern "C" fn fmi2GetTypesPlatform() -> *const fmi2Char {
                 TYPES_PLATFORM.as_ptr()

@@ -1,6 +1,5 @@
 //! The committed modelDescription.xml must agree with the code's variable table, value
-//! references, causality, variability, types, units, starts and GUID. Writes the
-//! documentation page that packaging puts into the FMU.
+//! references, causality, variability, types, units, starts and GUID.
 
 use arcc::fmi2::description;
 use vehicle_dynamics::VehicleDynamics as M;
@@ -14,11 +13,14 @@ fn model_description_matches_code() {
 }
 
 #[test]
-fn documentation_page_is_written() {
-    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
-    let path = arcc::packaging::doc_path(&root, ID);
-    std::fs::create_dir_all(path.parent().unwrap()).unwrap();
+fn documentation_page_lists_every_variable_with_its_unit() {
     let html = description::documentation_html::<M>();
-    assert!(html.contains("thrust_axial_n"));
-    std::fs::write(&path, html).unwrap();
+    for v in vehicle_dynamics::VARIABLES {
+        assert!(
+            html.contains(&format!("<code>{}</code>", v.name)),
+            "{}",
+            v.name
+        );
+    }
+    assert!(html.contains("<td>kg.m2</td>"));
 }
