@@ -1,6 +1,6 @@
 //! Messages to the host through the FMI logger callback, with the standard log categories.
-#![allow(non_upper_case_globals)]
 //! Nothing here writes to stderr.
+#![allow(non_upper_case_globals)]
 
 use super::ffi::*;
 use std::ffi::CString;
