@@ -51,12 +51,14 @@ fn val_kepler_coast_one_orbit() {
     let de = ((e1.specific_energy_j_kg - e0.specific_energy_j_kg) / e0.specific_energy_j_kg).abs();
     let dh =
         ((e1.angular_momentum_m2_s - e0.angular_momentum_m2_s) / e0.angular_momentum_m2_s).abs();
+    eprintln!("kepler: energy drift {de:e}, angular momentum drift {dh:e}");
     assert!(de < 1e-9, "energy drift {de:e}");
     assert!(dh < 1e-9, "angular momentum drift {dh:e}");
     // Back at the start after one Kepler period: the miss distance over the speed is the
     // period error; 1 ms in 5500 s (2e-7 relative) is far tighter than any modelling effect.
     let (r1, v1) = v.inertial_state();
     let period_error_s = (r1 - r0).norm() / v1.norm();
+    eprintln!("kepler: period error {period_error_s:e} s of {period_s:.1} s");
     assert!(period_error_s < 1e-3, "period error {period_error_s} s");
 }
 
@@ -95,6 +97,7 @@ fn val_j2_nodal_regression_rate() {
     // 1 %: the formula is first order in J2 and uses mean elements, while a, e, i here are
     // the osculating start values (they differ by O(J2) ≈ 0.1 %, raised to the 3.5 power).
     let rel = ((slope - analytic) / analytic).abs();
+    eprintln!("j2: nodal rate {slope:e} rad/s vs analytic {analytic:e} rad/s, relative {rel:e}");
     assert!(
         rel < 0.01,
         "numerical {slope:e} rad/s vs analytic {analytic:e} rad/s ({rel:e})"
@@ -165,6 +168,7 @@ fn val_takeoff_roll_matches_hand_calculation() {
     // 0.2 %: the lift is held over each 10 ms step (zero-order hold) and liftoff is detected
     // at the end of a 10 ms substep (≤ 1.2 m of the ≈ 2 km roll).
     assert!(!v.on_ground(), "no liftoff");
+    eprintln!("takeoff: {s_lo:.2} m in {t:.2} s vs hand {s_hand:.2} m in {t_hand:.2} s");
     assert!(
         ((s_lo - s_hand) / s_hand).abs() < 2e-3,
         "distance {s_lo} m vs hand {s_hand} m"
