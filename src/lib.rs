@@ -8,6 +8,7 @@
 //! under `fmus/` use to become FMI 2.0 co-simulation FMUs.
 #![deny(missing_docs)]
 
+pub mod aero;
 pub mod cli;
 pub mod fmi2;
 pub mod packaging;

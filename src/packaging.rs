@@ -46,7 +46,10 @@ fn target_dir(root: &Path) -> PathBuf {
 
 /// The documentation page's path for `id`, written by the FMU crate's test.
 pub fn doc_path(root: &Path, id: &str) -> PathBuf {
-    target_dir(root).join("fmu").join("doc").join(format!("{id}.html"))
+    target_dir(root)
+        .join("fmu")
+        .join("doc")
+        .join(format!("{id}.html"))
 }
 
 /// Zips the FMU `id` and returns its path.
@@ -56,10 +59,16 @@ pub fn package(root: &Path, id: &str) -> anyhow::Result<PathBuf> {
     let doc = doc_path(root, id);
     let xml_text = fs::read(&xml).with_context(|| format!("reading {}", xml.display()))?;
     let lib_bytes = fs::read(&lib).with_context(|| {
-        format!("reading {} (build it with cargo build --release -p {id})", lib.display())
+        format!(
+            "reading {} (build it with cargo build --release -p {id})",
+            lib.display()
+        )
     })?;
     let doc_text = fs::read(&doc).with_context(|| {
-        format!("reading {} (written by `cargo test -p {id}`)", doc.display())
+        format!(
+            "reading {} (written by `cargo test -p {id}`)",
+            doc.display()
+        )
     })?;
     let out_dir = target_dir(root).join("fmu");
     fs::create_dir_all(&out_dir)?;

@@ -66,7 +66,10 @@ mod tests {
 
     #[test]
     fn newton_metre_is_kg_m2_per_s2() {
-        assert_eq!(base_unit("N.m").unwrap().exponents, [1, 2, -2, 0, 0, 0, 0, 0]);
+        assert_eq!(
+            base_unit("N.m").unwrap().exponents,
+            [1, 2, -2, 0, 0, 0, 0, 0]
+        );
         assert!(base_unit("furlong").is_none());
     }
 }

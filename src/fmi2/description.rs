@@ -115,12 +115,20 @@ pub fn model_description<M: Model>() -> String {
                 let _ = write!(attrs, r#" {name}="{e}""#);
             }
         }
-        let _ = writeln!(x, r#"    <Unit name="{}"><BaseUnit{attrs}/></Unit>"#, esc(u));
+        let _ = writeln!(
+            x,
+            r#"    <Unit name="{}"><BaseUnit{attrs}/></Unit>"#,
+            esc(u)
+        );
     }
     let _ = writeln!(x, "  </UnitDefinitions>");
     let _ = writeln!(x, "  <LogCategories>");
     for (name, d) in LOG_CATEGORIES {
-        let _ = writeln!(x, r#"    <Category name="{name}" description="{}"/>"#, esc(d));
+        let _ = writeln!(
+            x,
+            r#"    <Category name="{name}" description="{}"/>"#,
+            esc(d)
+        );
     }
     let _ = writeln!(x, "  </LogCategories>");
     let (stop, step) = M::DEFAULT_EXPERIMENT;

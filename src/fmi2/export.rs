@@ -44,9 +44,10 @@ unsafe fn with<M: Model>(
     }
     let inst = c as *mut Instance<M>;
     if (*inst).state == State::Fatal {
-        (*inst)
-            .logger
-            .log(fmi2Error, &format!("{} called after fmi2Fatal", call.name()));
+        (*inst).logger.log(
+            fmi2Error,
+            &format!("{} called after fmi2Fatal", call.name()),
+        );
         return fmi2Error;
     }
     if let Err((s, m)) = (*inst).check(call) {
@@ -126,7 +127,10 @@ pub unsafe fn instantiate<M: Model>(
             std::ptr::null_mut()
         }
         Err(panic) => {
-            logger.log(fmi2Fatal, &format!("internal error in fmi2Instantiate: {panic}"));
+            logger.log(
+                fmi2Fatal,
+                &format!("internal error in fmi2Instantiate: {panic}"),
+            );
             std::ptr::null_mut()
         }
     }
@@ -214,7 +218,8 @@ pub unsafe fn get<M: Model, T>(
         if out.is_null() && n > 0 {
             return Err(bad_args("value"));
         }
-        i.get(vrs, ty, |k, x| *out.add(k) = convert(x)).map(|_| fmi2OK)
+        i.get(vrs, ty, |k, x| *out.add(k) = convert(x))
+            .map(|_| fmi2OK)
     })
 }
 
@@ -236,21 +241,34 @@ pub unsafe fn set<M: Model, T: Copy>(
 
 /// fmi2GetString / fmi2SetString: these FMUs have no string variables, so any value
 /// reference is unknown.
-pub unsafe fn strings<M: Model>(c: fmi2Component, call: Call, vr: *const fmi2ValueReference, n: usize) -> fmi2Status {
+pub unsafe fn strings<M: Model>(
+    c: fmi2Component,
+    call: Call,
+    vr: *const fmi2ValueReference,
+    n: usize,
+) -> fmi2Status {
     with::<M>(c, call, |_| {
         let vrs = slice(vr, n).ok_or_else(|| bad_args("vr"))?;
         match vrs.first() {
             None => Ok(fmi2OK),
             Some(v) => Err((
                 fmi2Error,
-                format!("unknown value reference {v}: {} has no String variables", M::MODEL_IDENTIFIER),
+                format!(
+                    "unknown value reference {v}: {} has no String variables",
+                    M::MODEL_IDENTIFIER
+                ),
             )),
         }
     })
 }
 
 /// fmi2DoStep.
-pub unsafe fn do_step<M: Model>(c: fmi2Component, t: fmi2Real, h: fmi2Real, _no_prior: fmi2Boolean) -> fmi2Status {
+pub unsafe fn do_step<M: Model>(
+    c: fmi2Component,
+    t: fmi2Real,
+    h: fmi2Real,
+    _no_prior: fmi2Boolean,
+) -> fmi2Status {
     with::<M>(c, Call::DoStep, |i| i.do_step(t, h).map(|_| fmi2OK))
 }
 
@@ -293,7 +311,11 @@ pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstat
 }
 
 /// fmi2SerializedFMUstateSize.
-pub unsafe fn serialized_size<M: Model>(c: fmi2Component, state: fmi2FMUstate, size: *mut usize) -> fmi2Status {
+pub unsafe fn serialized_size<M: Model>(
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    size: *mut usize,
+) -> fmi2Status {
     with::<M>(c, Call::FmuState, |_| {
         if state.is_null() || size.is_null() {
             return Err(bad_args("FMUstate or size"));
@@ -304,14 +326,25 @@ pub unsafe fn serialized_size<M: Model>(c: fmi2Component, state: fmi2FMUstate, s
 }
 
 /// fmi2SerializeFMUstate.
-pub unsafe fn serialize<M: Model>(c: fmi2Component, state: fmi2FMUstate, out: *mut fmi2Byte, size: usize) -> fmi2Status {
+pub unsafe fn serialize<M: Model>(
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    out: *mut fmi2Byte,
+    size: usize,
+) -> fmi2Status {
     with::<M>(c, Call::FmuState, |_| {
         if state.is_null() || out.is_null() {
             return Err(bad_args("FMUstate or buffer"));
         }
         let bytes = Instance::<M>::serialize(&*(state as *const Core<M>))?;
         if bytes.len() > size {
-            return Err((fmi2Error, format!("buffer of {size} bytes is smaller than the {} needed", bytes.len())));
+            return Err((
+                fmi2Error,
+                format!(
+                    "buffer of {size} bytes is smaller than the {} needed",
+                    bytes.len()
+                ),
+            ));
         }
         std::ptr::copy_nonoverlapping(bytes.as_ptr() as *const c_char, out, bytes.len());
         Ok(fmi2OK)
@@ -319,7 +352,12 @@ pub unsafe fn serialize<M: Model>(c: fmi2Component, state: fmi2FMUstate, out: *m
 }
 
 /// fmi2DeSerializeFMUstate.
-pub unsafe fn deserialize<M: Model>(c: fmi2Component, data: *const fmi2Byte, size: usize, state: *mut fmi2FMUstate) -> fmi2Status {
+pub unsafe fn deserialize<M: Model>(
+    c: fmi2Component,
+    data: *const fmi2Byte,
+    size: usize,
+    state: *mut fmi2FMUstate,
+) -> fmi2Status {
     with::<M>(c, Call::FmuState, |_| {
         let bytes = slice(data as *const u8, size).ok_or_else(|| bad_args("serializedState"))?;
         if state.is_null() {
@@ -335,7 +373,14 @@ pub unsafe fn deserialize<M: Model>(c: fmi2Component, data: *const fmi2Byte, siz
 /// input derivatives).
 pub unsafe fn unsupported<M: Model>(c: fmi2Component, call: Call) -> fmi2Status {
     with::<M>(c, call, |_| {
-        Err((fmi2Error, format!("{} is not provided by {} (see its capability flags)", call.name(), M::MODEL_IDENTIFIER)))
+        Err((
+            fmi2Error,
+            format!(
+                "{} is not provided by {} (see its capability flags)",
+                call.name(),
+                M::MODEL_IDENTIFIER
+            ),
+        ))
     })
 }
 
@@ -345,7 +390,12 @@ pub unsafe fn cancel_step<M: Model>(c: fmi2Component) -> fmi2Status {
 }
 
 /// fmi2GetStatus / fmi2Get{Real,Integer,Boolean,String}Status.
-pub unsafe fn status<M: Model, T>(c: fmi2Component, kind: fmi2StatusKind, out: *mut T, pick: fn(&Instance<M>, fmi2StatusKind) -> Option<T>) -> fmi2Status {
+pub unsafe fn status<M: Model, T>(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    out: *mut T,
+    pick: fn(&Instance<M>, fmi2StatusKind) -> Option<T>,
+) -> fmi2Status {
     with::<M>(c, Call::GetStatus, |i| {
         if out.is_null() {
             return Err(bad_args("value"));
@@ -355,7 +405,10 @@ pub unsafe fn status<M: Model, T>(c: fmi2Component, kind: fmi2StatusKind, out: *
                 *out = v;
                 Ok(fmi2OK)
             }
-            None => Err((fmi2Discard, format!("status kind {kind} is not available for this call"))),
+            None => Err((
+                fmi2Discard,
+                format!("status kind {kind} is not available for this call"),
+            )),
         }
     })
 }
@@ -368,79 +421,297 @@ macro_rules! export_fmi2 {
         mod fmi2_exports {
             #![allow(non_snake_case, clippy::missing_safety_doc)]
             use super::*;
-            use $crate::fmi2::ffi::*;
             use $crate::fmi2::export as x;
+            use $crate::fmi2::ffi::*;
             use $crate::fmi2::{Call, VarType};
             type M = $model;
 
             #[no_mangle]
-            pub extern "C" fn fmi2GetTypesPlatform() -> *const fmi2Char { TYPES_PLATFORM.as_ptr() }
+            pub extern "C" fn fmi2GetTypesPlatform() -> *const fmi2Char {
+                TYPES_PLATFORM.as_ptr()
+            }
             #[no_mangle]
-            pub extern "C" fn fmi2GetVersion() -> *const fmi2Char { VERSION.as_ptr() }
+            pub extern "C" fn fmi2GetVersion() -> *const fmi2Char {
+                VERSION.as_ptr()
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetDebugLogging(c: fmi2Component, on: fmi2Boolean, n: usize, cats: *const fmi2String) -> fmi2Status { x::set_debug_logging::<M>(c, on, n, cats) }
+            pub unsafe extern "C" fn fmi2SetDebugLogging(
+                c: fmi2Component,
+                on: fmi2Boolean,
+                n: usize,
+                cats: *const fmi2String,
+            ) -> fmi2Status {
+                x::set_debug_logging::<M>(c, on, n, cats)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2Instantiate(name: fmi2String, ty: fmi2Type, guid: fmi2String, res: fmi2String, f: *const fmi2CallbackFunctions, vis: fmi2Boolean, log: fmi2Boolean) -> fmi2Component { x::instantiate::<M>(name, ty, guid, res, f, vis, log) }
+            pub unsafe extern "C" fn fmi2Instantiate(
+                name: fmi2String,
+                ty: fmi2Type,
+                guid: fmi2String,
+                res: fmi2String,
+                f: *const fmi2CallbackFunctions,
+                vis: fmi2Boolean,
+                log: fmi2Boolean,
+            ) -> fmi2Component {
+                x::instantiate::<M>(name, ty, guid, res, f, vis, log)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) { x::free_instance::<M>(c) }
+            pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
+                x::free_instance::<M>(c)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetupExperiment(c: fmi2Component, td: fmi2Boolean, tol: fmi2Real, t0: fmi2Real, sd: fmi2Boolean, t1: fmi2Real) -> fmi2Status { x::setup_experiment::<M>(c, td, tol, t0, sd, t1) }
+            pub unsafe extern "C" fn fmi2SetupExperiment(
+                c: fmi2Component,
+                td: fmi2Boolean,
+                tol: fmi2Real,
+                t0: fmi2Real,
+                sd: fmi2Boolean,
+                t1: fmi2Real,
+            ) -> fmi2Status {
+                x::setup_experiment::<M>(c, td, tol, t0, sd, t1)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status { x::enter_initialization_mode::<M>(c) }
+            pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
+                x::enter_initialization_mode::<M>(c)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status { x::exit_initialization_mode::<M>(c) }
+            pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
+                x::exit_initialization_mode::<M>(c)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status { x::terminate::<M>(c) }
+            pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
+                x::terminate::<M>(c)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status { x::reset::<M>(c) }
+            pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
+                x::reset::<M>(c)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetReal(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2Real) -> fmi2Status { x::get::<M, f64>(c, vr, n, v, VarType::Real, |x| x) }
+            pub unsafe extern "C" fn fmi2GetReal(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *mut fmi2Real,
+            ) -> fmi2Status {
+                x::get::<M, f64>(c, vr, n, v, VarType::Real, |x| x)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetInteger(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2Integer) -> fmi2Status { x::get::<M, fmi2Integer>(c, vr, n, v, VarType::Integer, |x| x as fmi2Integer) }
+            pub unsafe extern "C" fn fmi2GetInteger(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *mut fmi2Integer,
+            ) -> fmi2Status {
+                x::get::<M, fmi2Integer>(c, vr, n, v, VarType::Integer, |x| x as fmi2Integer)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2Boolean) -> fmi2Status { x::get::<M, fmi2Boolean>(c, vr, n, v, VarType::Boolean, |x| (x != 0.0) as fmi2Boolean) }
+            pub unsafe extern "C" fn fmi2GetBoolean(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *mut fmi2Boolean,
+            ) -> fmi2Status {
+                x::get::<M, fmi2Boolean>(c, vr, n, v, VarType::Boolean, |x| {
+                    (x != 0.0) as fmi2Boolean
+                })
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetString(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, _v: *mut fmi2String) -> fmi2Status { x::strings::<M>(c, Call::Get, vr, n) }
+            pub unsafe extern "C" fn fmi2GetString(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                _v: *mut fmi2String,
+            ) -> fmi2Status {
+                x::strings::<M>(c, Call::Get, vr, n)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetReal(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *const fmi2Real) -> fmi2Status { x::set::<M, f64>(c, vr, n, v, VarType::Real, |x| x) }
+            pub unsafe extern "C" fn fmi2SetReal(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *const fmi2Real,
+            ) -> fmi2Status {
+                x::set::<M, f64>(c, vr, n, v, VarType::Real, |x| x)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetInteger(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *const fmi2Integer) -> fmi2Status { x::set::<M, fmi2Integer>(c, vr, n, v, VarType::Integer, f64::from) }
+            pub unsafe extern "C" fn fmi2SetInteger(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *const fmi2Integer,
+            ) -> fmi2Status {
+                x::set::<M, fmi2Integer>(c, vr, n, v, VarType::Integer, f64::from)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *const fmi2Boolean) -> fmi2Status { x::set::<M, fmi2Boolean>(c, vr, n, v, VarType::Boolean, |b| if b != 0 { 1.0 } else { 0.0 }) }
+            pub unsafe extern "C" fn fmi2SetBoolean(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *const fmi2Boolean,
+            ) -> fmi2Status {
+                x::set::<M, fmi2Boolean>(c, vr, n, v, VarType::Boolean, |b| {
+                    if b != 0 {
+                        1.0
+                    } else {
+                        0.0
+                    }
+                })
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetString(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, _v: *const fmi2String) -> fmi2Status { x::strings::<M>(c, Call::Set, vr, n) }
+            pub unsafe extern "C" fn fmi2SetString(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                _v: *const fmi2String,
+            ) -> fmi2Status {
+                x::strings::<M>(c, Call::Set, vr, n)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, s: *mut fmi2FMUstate) -> fmi2Status { x::get_fmu_state::<M>(c, s) }
+            pub unsafe extern "C" fn fmi2GetFMUstate(
+                c: fmi2Component,
+                s: *mut fmi2FMUstate,
+            ) -> fmi2Status {
+                x::get_fmu_state::<M>(c, s)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, s: fmi2FMUstate) -> fmi2Status { x::set_fmu_state::<M>(c, s) }
+            pub unsafe extern "C" fn fmi2SetFMUstate(
+                c: fmi2Component,
+                s: fmi2FMUstate,
+            ) -> fmi2Status {
+                x::set_fmu_state::<M>(c, s)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, s: *mut fmi2FMUstate) -> fmi2Status { x::free_fmu_state::<M>(c, s) }
+            pub unsafe extern "C" fn fmi2FreeFMUstate(
+                c: fmi2Component,
+                s: *mut fmi2FMUstate,
+            ) -> fmi2Status {
+                x::free_fmu_state::<M>(c, s)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: fmi2Component, s: fmi2FMUstate, n: *mut usize) -> fmi2Status { x::serialized_size::<M>(c, s, n) }
+            pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+                c: fmi2Component,
+                s: fmi2FMUstate,
+                n: *mut usize,
+            ) -> fmi2Status {
+                x::serialized_size::<M>(c, s, n)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2SerializeFMUstate(c: fmi2Component, s: fmi2FMUstate, b: *mut fmi2Byte, n: usize) -> fmi2Status { x::serialize::<M>(c, s, b, n) }
+            pub unsafe extern "C" fn fmi2SerializeFMUstate(
+                c: fmi2Component,
+                s: fmi2FMUstate,
+                b: *mut fmi2Byte,
+                n: usize,
+            ) -> fmi2Status {
+                x::serialize::<M>(c, s, b, n)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2DeSerializeFMUstate(c: fmi2Component, b: *const fmi2Byte, n: usize, s: *mut fmi2FMUstate) -> fmi2Status { x::deserialize::<M>(c, b, n, s) }
+            pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+                c: fmi2Component,
+                b: *const fmi2Byte,
+                n: usize,
+                s: *mut fmi2FMUstate,
+            ) -> fmi2Status {
+                x::deserialize::<M>(c, b, n, s)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetDirectionalDerivative(c: fmi2Component, _u: *const fmi2ValueReference, _nu: usize, _z: *const fmi2ValueReference, _nz: usize, _dz: *const fmi2Real, _dv: *mut fmi2Real) -> fmi2Status { x::unsupported::<M>(c, Call::GetDirectionalDerivative) }
+            pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
+                c: fmi2Component,
+                _u: *const fmi2ValueReference,
+                _nu: usize,
+                _z: *const fmi2ValueReference,
+                _nz: usize,
+                _dz: *const fmi2Real,
+                _dv: *mut fmi2Real,
+            ) -> fmi2Status {
+                x::unsupported::<M>(c, Call::GetDirectionalDerivative)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetRealInputDerivatives(c: fmi2Component, _vr: *const fmi2ValueReference, _n: usize, _o: *const fmi2Integer, _v: *const fmi2Real) -> fmi2Status { x::unsupported::<M>(c, Call::SetRealInputDerivatives) }
+            pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
+                c: fmi2Component,
+                _vr: *const fmi2ValueReference,
+                _n: usize,
+                _o: *const fmi2Integer,
+                _v: *const fmi2Real,
+            ) -> fmi2Status {
+                x::unsupported::<M>(c, Call::SetRealInputDerivatives)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(c: fmi2Component, _vr: *const fmi2ValueReference, _n: usize, _o: *const fmi2Integer, _v: *mut fmi2Real) -> fmi2Status { x::unsupported::<M>(c, Call::GetRealOutputDerivatives) }
+            pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
+                c: fmi2Component,
+                _vr: *const fmi2ValueReference,
+                _n: usize,
+                _o: *const fmi2Integer,
+                _v: *mut fmi2Real,
+            ) -> fmi2Status {
+                x::unsupported::<M>(c, Call::GetRealOutputDerivatives)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2DoStep(c: fmi2Component, t: fmi2Real, h: fmi2Real, np: fmi2Boolean) -> fmi2Status { x::do_step::<M>(c, t, h, np) }
+            pub unsafe extern "C" fn fmi2DoStep(
+                c: fmi2Component,
+                t: fmi2Real,
+                h: fmi2Real,
+                np: fmi2Boolean,
+            ) -> fmi2Status {
+                x::do_step::<M>(c, t, h, np)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status { x::cancel_step::<M>(c) }
+            pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
+                x::cancel_step::<M>(c)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetStatus(c: fmi2Component, k: fmi2StatusKind, v: *mut fmi2Status) -> fmi2Status { x::status::<M, fmi2Status>(c, k, v, |i, k| (k == fmi2DoStepStatus).then(|| if i.state == $crate::fmi2::State::StepFailed { fmi2Discard } else { fmi2OK })) }
+            pub unsafe extern "C" fn fmi2GetStatus(
+                c: fmi2Component,
+                k: fmi2StatusKind,
+                v: *mut fmi2Status,
+            ) -> fmi2Status {
+                x::status::<M, fmi2Status>(c, k, v, |i, k| {
+                    (k == fmi2DoStepStatus).then(|| {
+                        if i.state == $crate::fmi2::State::StepFailed {
+                            fmi2Discard
+                        } else {
+                            fmi2OK
+                        }
+                    })
+                })
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetRealStatus(c: fmi2Component, k: fmi2StatusKind, v: *mut fmi2Real) -> fmi2Status { x::status::<M, fmi2Real>(c, k, v, |i, k| (k == fmi2LastSuccessfulTime).then(|| i.time_s())) }
+            pub unsafe extern "C" fn fmi2GetRealStatus(
+                c: fmi2Component,
+                k: fmi2StatusKind,
+                v: *mut fmi2Real,
+            ) -> fmi2Status {
+                x::status::<M, fmi2Real>(c, k, v, |i, k| {
+                    (k == fmi2LastSuccessfulTime).then(|| i.time_s())
+                })
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetIntegerStatus(c: fmi2Component, k: fmi2StatusKind, v: *mut fmi2Integer) -> fmi2Status { x::status::<M, fmi2Integer>(c, k, v, |_, _| None) }
+            pub unsafe extern "C" fn fmi2GetIntegerStatus(
+                c: fmi2Component,
+                k: fmi2StatusKind,
+                v: *mut fmi2Integer,
+            ) -> fmi2Status {
+                x::status::<M, fmi2Integer>(c, k, v, |_, _| None)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetBooleanStatus(c: fmi2Component, k: fmi2StatusKind, v: *mut fmi2Boolean) -> fmi2Status { x::status::<M, fmi2Boolean>(c, k, v, |_, k| (k == fmi2Terminated).then_some(fmi2False)) }
+            pub unsafe extern "C" fn fmi2GetBooleanStatus(
+                c: fmi2Component,
+                k: fmi2StatusKind,
+                v: *mut fmi2Boolean,
+            ) -> fmi2Status {
+                x::status::<M, fmi2Boolean>(c, k, v, |_, k| {
+                    (k == fmi2Terminated).then_some(fmi2False)
+                })
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetStringStatus(c: fmi2Component, k: fmi2StatusKind, v: *mut fmi2String) -> fmi2Status { x::status::<M, fmi2String>(c, k, v, |_, k| (k == fmi2PendingStatus).then(|| c"".as_ptr())) }
+            pub unsafe extern "C" fn fmi2GetStringStatus(
+                c: fmi2Component,
+                k: fmi2StatusKind,
+                v: *mut fmi2String,
+            ) -> fmi2Status {
+                x::status::<M, fmi2String>(c, k, v, |_, k| {
+                    (k == fmi2PendingStatus).then(|| c"".as_ptr())
+                })
+            }
         }
     };
 }

@@ -218,7 +218,10 @@ impl<M: Model> Instance<M> {
             }
             let x = value(k);
             if !x.is_finite() {
-                return Err(err(format!("`{}` was set to {x}, not a finite number", var.name)));
+                return Err(err(format!(
+                    "`{}` was set to {x}, not a finite number",
+                    var.name
+                )));
             }
             let below = var.min.is_some_and(|m| x < m);
             let above = var.max.is_some_and(|m| x > m);
@@ -267,7 +270,10 @@ impl<M: Model> Instance<M> {
             }
             Err(ModelError::Discard(m)) => {
                 self.state = State::StepFailed;
-                Err((fmi2Discard, format!("step from t = {t} s over h = {h} s discarded: {m}")))
+                Err((
+                    fmi2Discard,
+                    format!("step from t = {t} s over h = {h} s discarded: {m}"),
+                ))
             }
             Err(ModelError::Error(m)) => Err(err(format!("step at t = {t} s failed: {m}"))),
         }
@@ -308,7 +314,9 @@ impl<M: Model> Instance<M> {
         let core: Core<M> = postcard::from_bytes(&bytes[guid.len()..])
             .map_err(|e| err(format!("the serialized FMU state is corrupt: {e}")))?;
         if core.values.len() != M::variables().len() {
-            return Err(err("the serialized FMU state has the wrong number of variables"));
+            return Err(err(
+                "the serialized FMU state has the wrong number of variables",
+            ));
         }
         Ok(core)
     }

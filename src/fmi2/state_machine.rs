@@ -136,7 +136,13 @@ mod tests {
 
     #[test]
     fn no_call_is_legal_after_fatal() {
-        for c in [Call::Get, Call::Set, Call::DoStep, Call::Reset, Call::FreeInstance] {
+        for c in [
+            Call::Get,
+            Call::Set,
+            Call::DoStep,
+            Call::Reset,
+            Call::FreeInstance,
+        ] {
             assert!(!c.is_allowed_in(State::Fatal), "{c:?}");
         }
     }

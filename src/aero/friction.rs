@@ -1,0 +1,107 @@
+//! Turbulent skin friction of the wetted surface, with compressibility by the
+//! reference-temperature method.
+//!
+//! * Incompressible mean skin-friction coefficient of a turbulent flat plate:
+//!   Prandtl–Schlichting, `Cf = 0.455 / (log10 Re)^2.58` (Schlichting, *Boundary-Layer
+//!   Theory*, 7th ed., eq. 21.16; a fit to the Kármán–Schoenherr law within about 3 % for
+//!   `1e5 ≤ Re ≤ 1e9`).
+//! * Compressibility: Eckert's reference temperature,
+//!   `T*/Te = 1 + 0.032 Me² + 0.58 (Tw/Te − 1)` (Eckert 1955, as given in Anderson,
+//!   *Hypersonic and High-Temperature Gas Dynamics*, 2nd ed., §16.6), with the incompressible law
+//!   evaluated at the reference density and viscosity.
+//! * Viscosity: Sutherland's law with the USSA 1976 constants.
+
+/// Sutherland constant β of USSA 1976 (kg/(m·s·K^0.5)).
+const SUTHERLAND_BETA: f64 = 1.458e-6;
+/// Sutherland temperature S of USSA 1976 (K).
+const SUTHERLAND_S_K: f64 = 110.4;
+/// Ratio of specific heats of air.
+const GAMMA_AIR: f64 = 1.4;
+/// Turbulent recovery factor, `Pr^(1/3)` with `Pr = 0.71` (Anderson, Hypersonic, §16.3).
+pub const RECOVERY_FACTOR_TURBULENT: f64 = 0.892;
+/// The lowest Reynolds number at which the turbulent law is applied; below it (the edge of
+/// space, where the dynamic pressure is negligible anyway) the coefficient is held constant so
+/// that it stays bounded.
+pub const REYNOLDS_MIN: f64 = 1.0e5;
+
+/// Dynamic viscosity of air by Sutherland's law (Pa·s), USSA 1976 constants.
+#[inline]
+pub fn sutherland_viscosity_pa_s(temperature_k: f64) -> f64 {
+    SUTHERLAND_BETA * temperature_k * temperature_k.sqrt() / (temperature_k + SUTHERLAND_S_K)
+}
+
+/// Incompressible turbulent mean skin-friction coefficient of a flat plate of Reynolds number
+/// `reynolds` (Prandtl–Schlichting). `reynolds` is clamped to [`REYNOLDS_MIN`] from below.
+#[inline]
+pub fn cf_incompressible(reynolds: f64) -> f64 {
+    let re = reynolds.max(REYNOLDS_MIN);
+    0.455 / re.log10().powf(2.58)
+}
+
+/// Adiabatic-wall temperature (K) of a turbulent boundary layer at edge temperature
+/// `edge_temperature_k` and Mach `mach`.
+#[inline]
+pub fn adiabatic_wall_temperature_k(edge_temperature_k: f64, mach: f64) -> f64 {
+    edge_temperature_k * (1.0 + RECOVERY_FACTOR_TURBULENT * 0.5 * (GAMMA_AIR - 1.0) * mach * mach)
+}
+
+/// The wall temperature (K): the adiabatic-wall temperature, limited smoothly to
+/// `wall_temperature_max_k` (a radiation-cooled wall does not follow the recovery temperature
+/// beyond its material limit). `Tw = (Taw⁻⁴ + Tmax⁻⁴)^(−1/4)`.
+#[inline]
+pub fn wall_temperature_k(edge_temperature_k: f64, mach: f64, wall_temperature_max_k: f64) -> f64 {
+    let taw = adiabatic_wall_temperature_k(edge_temperature_k, mach);
+    let a = (edge_temperature_k / taw).powi(4);
+    let b = (edge_temperature_k / wall_temperature_max_k).powi(4);
+    edge_temperature_k / (a + b).sqrt().sqrt()
+}
+
+/// Compressible turbulent mean skin-friction coefficient (based on the edge dynamic pressure)
+/// by Eckert's reference temperature, for edge Mach `mach`, edge Reynolds number `reynolds`,
+/// edge temperature and wall temperature (K).
+#[inline]
+pub fn cf_compressible(
+    reynolds: f64,
+    mach: f64,
+    edge_temperature_k: f64,
+    wall_temperature_k: f64,
+) -> f64 {
+    let t_ratio =
+        1.0 + 0.032 * mach * mach + 0.58 * (wall_temperature_k / edge_temperature_k - 1.0);
+    let t_star_k = edge_temperature_k * t_ratio;
+    let rho_ratio = 1.0 / t_ratio;
+    let mu_ratio =
+        sutherland_viscosity_pa_s(edge_temperature_k) / sutherland_viscosity_pa_s(t_star_k);
+    cf_incompressible(reynolds * rho_ratio * mu_ratio) * rho_ratio
+}
+
+/// Reynolds number `ρ V L / μ(T)` of a body of length `length_m` (Sutherland viscosity).
+#[inline]
+pub fn reynolds_number(
+    density_kg_m3: f64,
+    speed_m_s: f64,
+    length_m: f64,
+    temperature_k: f64,
+) -> f64 {
+    density_kg_m3 * speed_m_s * length_m / sutherland_viscosity_pa_s(temperature_k)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn sutherland_sea_level() {
+        // USSA 1976 table: μ(288.15 K) = 1.7894e-5 Pa·s; the law reproduces its own table.
+        assert!((sutherland_viscosity_pa_s(288.15) - 1.7894e-5).abs() < 1e-8);
+    }
+
+    #[test]
+    fn compressibility_lowers_cf() {
+        let re = 1e7;
+        let cf0 = cf_compressible(re, 0.0, 220.0, 220.0);
+        assert!((cf0 - cf_incompressible(re)).abs() < 1e-12);
+        let tw = adiabatic_wall_temperature_k(220.0, 3.0);
+        assert!(cf_compressible(re, 3.0, 220.0, tw) < 0.8 * cf0);
+    }
+}

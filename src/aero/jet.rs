@@ -1,0 +1,73 @@
+//! Jet interference: the pressure that the external stream exerts on the nozzle plume's free
+//! jet boundary, fed back onto the external nozzle ramp (book §3.8).
+//!
+//! An under-expanded plume (`p_e/p∞ > 1`) leaves the cowl lip turned outward by the
+//! Prandtl–Meyer angle `θ_j = ν(M_j) − ν(M_e)`, where `M_j` is the Mach number at which the
+//! exhaust (stagnation pressure `p0e = p_e (1 + (γ−1)/2 M_e²)^(γ/(γ−1))`) reaches the ambient
+//! pressure. The free stream under the body, already turned by α, is turned further by `θ_j`
+//! at the boundary; the increment of its surface pressure coefficient over the unpowered
+//! underside is carried into the plume and acts, times the interference factor, on the nozzle
+//! ramp: lift, a forward (thrust-like) axial force on the upward-facing ramp, and a moment. An
+//! over-expanded plume turns inward and gives the opposite signs. The P–M relation is also used
+//! for the inward turn (a weak-shock approximation), the angle is limited smoothly to ±20°
+//! (`θ = θ_max tanh(θ_j/θ_max)`), and the effect fades in as `p0e/p∞` rises from 1 to 2 (no
+//! plume can leave the nozzle below `p0e/p∞ = 1`).
+
+/// Ratio of specific heats of the hot H2O-rich exhaust (frozen, mean over the expansion).
+pub const GAMMA_EXHAUST: f64 = 1.25;
+/// The smooth limit of the jet-boundary turning angle (rad), 20°.
+pub const JET_ANGLE_MAX_RAD: f64 = 0.349_065_850_398_865_9;
+
+/// Prandtl–Meyer function ν(M) (rad) for ratio of specific heats `gamma`, `mach ≥ 1`.
+#[inline]
+pub fn prandtl_meyer_rad(mach: f64, gamma: f64) -> f64 {
+    let m = mach.max(1.0);
+    let r = (gamma + 1.0) / (gamma - 1.0);
+    let s = (m * m - 1.0).sqrt();
+    r.sqrt() * (s / r.sqrt()).atan() - s.atan()
+}
+
+/// The jet boundary's initial turning angle (rad, outward positive) and the fade-in weight
+/// (0–1), for nozzle exit pressure ratio `p_e/p∞` and exit Mach `M_e`. No plume (both zero)
+/// when the ratio is zero or the exit flow is not supersonic.
+pub fn jet_boundary_angle(exit_pressure_ratio: f64, exit_mach: f64) -> (f64, f64) {
+    if exit_pressure_ratio <= 0.0 || exit_mach < 1.0 {
+        return (0.0, 0.0);
+    }
+    let g = GAMMA_EXHAUST;
+    let e = (g - 1.0) / g;
+    let p0_ratio =
+        exit_pressure_ratio * (1.0 + 0.5 * (g - 1.0) * exit_mach * exit_mach).powf(1.0 / e);
+    let weight = super::smoothstep(p0_ratio - 1.0);
+    if weight == 0.0 {
+        return (0.0, 0.0);
+    }
+    let mj2 = (2.0 / (g - 1.0)) * (p0_ratio.powf(e) - 1.0);
+    let mj = mj2.max(1.0).sqrt();
+    let theta = prandtl_meyer_rad(mj, g) - prandtl_meyer_rad(exit_mach, g);
+    (
+        JET_ANGLE_MAX_RAD * (theta / JET_ANGLE_MAX_RAD).tanh(),
+        weight,
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn prandtl_meyer_air_mach_2() {
+        // Anderson, Modern Compressible Flow, table A.5: ν(2) = 26.38° for γ = 1.4.
+        assert!((prandtl_meyer_rad(2.0, 1.4).to_degrees() - 26.38).abs() < 0.01);
+    }
+
+    #[test]
+    fn matched_plume_does_not_turn() {
+        let (t, w) = jet_boundary_angle(1.0, 3.0);
+        assert!(t.abs() < 1e-12 && w == 1.0);
+        let (t_under, _) = jet_boundary_angle(3.0, 3.0);
+        let (t_over, _) = jet_boundary_angle(0.5, 3.0);
+        assert!(t_under > 0.0 && t_over < 0.0);
+        assert_eq!(jet_boundary_angle(0.0, 3.0), (0.0, 0.0));
+    }
+}
