@@ -9,6 +9,7 @@
 #![deny(missing_docs)]
 
 pub mod aero;
+pub mod atmosphere;
 pub mod cli;
 pub mod fmi2;
 pub mod packaging;
