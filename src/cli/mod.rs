@@ -3,6 +3,7 @@
 
 use clap::{Parser, Subcommand};
 
+mod aero;
 mod atmosphere;
 mod package;
 
@@ -20,6 +21,8 @@ pub struct Cli {
 pub enum Command {
     /// Build the FMU crates in release and write target/fmu/<id>.fmu.
     Package(package::Args),
+    /// Aerodynamic coefficients and forces of the default vehicle at one flight condition.
+    Aero(aero::Args),
     /// The U.S. Standard Atmosphere 1976 at one geometric altitude.
     Atmosphere(atmosphere::Args),
 }
@@ -28,6 +31,7 @@ pub enum Command {
 pub fn run(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
         Command::Package(a) => package::run(a),
+        Command::Aero(a) => aero::run(a),
         Command::Atmosphere(a) => atmosphere::run(a),
     }
 }
