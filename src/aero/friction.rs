@@ -1,14 +1,14 @@
-//! Turbulent skin friction of the wetted surface, with compressibility by the
-//! reference-temperature method.
+//! Turbulent skin friction of the wetted surface, with compressibility by the Van Driest II
+//! transformation.
 //!
 //! * Incompressible mean skin-friction coefficient of a turbulent flat plate:
 //!   Prandtl–Schlichting, `Cf = 0.455 / (log10 Re)^2.58` (Schlichting, *Boundary-Layer
 //!   Theory*, 7th ed., eq. 21.16; a fit to the Kármán–Schoenherr law within about 3 % for
 //!   `1e5 ≤ Re ≤ 1e9`).
-//! * Compressibility: Eckert's reference temperature,
-//!   `T*/Te = 1 + 0.032 Me² + 0.58 (Tw/Te − 1)` (Eckert 1955, as given in Anderson,
-//!   *Hypersonic and High-Temperature Gas Dynamics*, 2nd ed., §16.6), with the incompressible law
-//!   evaluated at the reference density and viscosity.
+//! * Compressibility: the Van Driest II transformation (Van Driest 1956), which Hopkins &
+//!   Inouye (AIAA J. 9, 1971) found the most accurate of the flat-plate theories against data
+//!   up to M 10; it maps the incompressible law through `F_c` and `F_Rx` (see
+//!   [`cf_compressible`]).
 //! * Viscosity: Sutherland's law with the USSA 1976 constants.
 
 /// Sutherland constant β of USSA 1976 (kg/(m·s·K^0.5)).
@@ -57,22 +57,28 @@ pub fn wall_temperature_k(edge_temperature_k: f64, mach: f64, wall_temperature_m
 }
 
 /// Compressible turbulent mean skin-friction coefficient (based on the edge dynamic pressure)
-/// by Eckert's reference temperature, for edge Mach `mach`, edge Reynolds number `reynolds`,
-/// edge temperature and wall temperature (K).
+/// by the Van Driest II transformation, for edge Mach `mach`, edge Reynolds number `reynolds`,
+/// edge temperature and wall temperature (K):
+/// `Cf = Cf_inc(Re F_Rx) / F_c`, `F_c = m / (asin a + asin b)²`, `F_Rx = (μe/μw) / F_c`, with
+/// `m = r (γ−1)/2 M²`, `A = sqrt(m Te/Tw)`, `B = (1 + m) Te/Tw − 1`,
+/// `a = (2A² − B)/sqrt(B² + 4A²)`, `b = B/sqrt(B² + 4A²)` (Van Driest 1956; the functions as
+/// tabulated by Hopkins & Inouye, AIAA J. 9, 1971).
 #[inline]
-pub fn cf_compressible(
-    reynolds: f64,
-    mach: f64,
-    edge_temperature_k: f64,
-    wall_temperature_k: f64,
-) -> f64 {
-    let t_ratio =
-        1.0 + 0.032 * mach * mach + 0.58 * (wall_temperature_k / edge_temperature_k - 1.0);
-    let t_star_k = edge_temperature_k * t_ratio;
-    let rho_ratio = 1.0 / t_ratio;
-    let mu_ratio =
-        sutherland_viscosity_pa_s(edge_temperature_k) / sutherland_viscosity_pa_s(t_star_k);
-    cf_incompressible(reynolds * rho_ratio * mu_ratio) * rho_ratio
+pub fn cf_compressible(reynolds: f64, mach: f64, edge_temperature_k: f64, wall_temperature_k: f64) -> f64 {
+    let m = RECOVERY_FACTOR_TURBULENT * 0.5 * (GAMMA_AIR - 1.0) * mach * mach;
+    let te_tw = edge_temperature_k / wall_temperature_k;
+    let a2 = m * te_tw;
+    let b = (1.0 + m) * te_tw - 1.0;
+    let f_c = if a2 < 1e-10 {
+        // The incompressible limit (M → 0 with the wall at the recovery temperature).
+        1.0
+    } else {
+        let d = (b * b + 4.0 * a2).sqrt();
+        let s = ((2.0 * a2 - b) / d).clamp(-1.0, 1.0).asin() + (b / d).clamp(-1.0, 1.0).asin();
+        m / (s * s)
+    };
+    let mu_e_mu_w = sutherland_viscosity_pa_s(edge_temperature_k) / sutherland_viscosity_pa_s(wall_temperature_k);
+    cf_incompressible(reynolds * mu_e_mu_w / f_c) / f_c
 }
 
 /// Reynolds number `ρ V L / μ(T)` of a body of length `length_m` (Sutherland viscosity).
