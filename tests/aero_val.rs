@@ -69,7 +69,10 @@ fn val_turbulent_flat_plate_against_karman_schoenherr() {
         let re = 10f64.powf(5.0 + 0.25 * f64::from(e));
         let ks = karman_schoenherr(re);
         let ps = friction::cf_incompressible(re);
-        assert!((ps / ks - 1.0).abs() < 0.04, "Re {re:e}: model {ps}, Schoenherr {ks}");
+        assert!(
+            (ps / ks - 1.0).abs() < 0.04,
+            "Re {re:e}: model {ps}, Schoenherr {ks}"
+        );
     }
     // Schoenherr's own anchor values (Hoerner, Fluid-Dynamic Drag, fig. 2-5): 0.00293 at 1e7.
     assert!((karman_schoenherr(1e7) - 0.00293).abs() < 2e-5);
@@ -84,7 +87,8 @@ fn van_driest_ii(re: f64, mach: f64, te: f64, tw: f64) -> f64 {
     let big_b = (1.0 + m) * te / tw - 1.0;
     let d = (big_b * big_b + 4.0 * big_a * big_a).sqrt();
     let f_c = m / (((2.0 * big_a * big_a - big_b) / d).asin() + (big_b / d).asin()).powi(2);
-    let mu_e_mu_w = friction::sutherland_viscosity_pa_s(te) / friction::sutherland_viscosity_pa_s(tw);
+    let mu_e_mu_w =
+        friction::sutherland_viscosity_pa_s(te) / friction::sutherland_viscosity_pa_s(tw);
     karman_schoenherr(re * mu_e_mu_w / f_c) / f_c
 }
 
@@ -113,10 +117,16 @@ fn val_compressible_friction_against_van_driest_ii_and_reference_temperature() {
             for tw in [taw, 0.5 * taw + 0.5 * te] {
                 let model = friction::cf_compressible(re, mach, te, tw) / ps0;
                 let vd = van_driest_ii(re, mach, te, tw) / ks0;
-                assert!((model / vd - 1.0).abs() < 0.04, "M {mach}, Re {re:e}, Tw {tw}: {model} vs VD-II {vd}");
+                assert!(
+                    (model / vd - 1.0).abs() < 0.04,
+                    "M {mach}, Re {re:e}, Tw {tw}: {model} vs VD-II {vd}"
+                );
                 if mach <= 3.0 {
                     let ss = sommer_short(re, mach, te, tw) / ks0;
-                    assert!((model / ss - 1.0).abs() < 0.12, "M {mach}, Re {re:e}, Tw {tw}: {model} vs Sommer-Short {ss}");
+                    assert!(
+                        (model / ss - 1.0).abs() < 0.12,
+                        "M {mach}, Re {re:e}, Tw {tw}: {model} vs Sommer-Short {ss}"
+                    );
                 }
             }
         }

@@ -12,6 +12,11 @@ use std::path::PathBuf;
 
 const ALPHAS_DEG: [f64; 5] = [0.0, 5.0, 10.0, 15.0, 20.0];
 const REYNOLDS: f64 = 2.0e8;
+
+/// One point of a series: (CL, CD, L/D).
+type Point = (f64, f64, f64);
+/// A panel: its name, the quantity it plots, and its y range.
+type Panel = (&'static str, fn(&Point) -> f64, f64, f64);
 const TEMPERATURE_K: f64 = 220.0;
 
 fn machs() -> Vec<f64> {
@@ -27,7 +32,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let aero = Aerodynamics::new(Vehicle::default())?;
 
     // rows[alpha][mach] = (cl, cd, l/d)
-    let mut rows: Vec<Vec<(f64, f64, f64)>> = Vec::new();
+    let mut rows: Vec<Vec<Point>> = Vec::new();
     let mut csv = String::from("mach,alpha_deg,cl,cd,cm,lift_to_drag\n");
     for &alpha_deg in &ALPHAS_DEG {
         let mut series = Vec::new();
@@ -55,7 +60,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     root.fill(&WHITE)?;
     let panels = root.split_evenly((3, 1));
     let ms = machs();
-    let plots: [(&str, fn(&(f64, f64, f64)) -> f64, f64, f64); 3] = [
+    let plots: [Panel; 3] = [
         ("CL", |r| r.0, -0.1, 1.1),
         ("CD", |r| r.1, 0.0, 0.5),
         ("L/D", |r| r.2, -1.0, 6.0),

@@ -64,7 +64,12 @@ pub fn wall_temperature_k(edge_temperature_k: f64, mach: f64, wall_temperature_m
 /// `a = (2A² − B)/sqrt(B² + 4A²)`, `b = B/sqrt(B² + 4A²)` (Van Driest 1956; the functions as
 /// tabulated by Hopkins & Inouye, AIAA J. 9, 1971).
 #[inline]
-pub fn cf_compressible(reynolds: f64, mach: f64, edge_temperature_k: f64, wall_temperature_k: f64) -> f64 {
+pub fn cf_compressible(
+    reynolds: f64,
+    mach: f64,
+    edge_temperature_k: f64,
+    wall_temperature_k: f64,
+) -> f64 {
     let m = RECOVERY_FACTOR_TURBULENT * 0.5 * (GAMMA_AIR - 1.0) * mach * mach;
     let te_tw = edge_temperature_k / wall_temperature_k;
     let a2 = m * te_tw;
@@ -77,7 +82,8 @@ pub fn cf_compressible(reynolds: f64, mach: f64, edge_temperature_k: f64, wall_t
         let s = ((2.0 * a2 - b) / d).clamp(-1.0, 1.0).asin() + (b / d).clamp(-1.0, 1.0).asin();
         m / (s * s)
     };
-    let mu_e_mu_w = sutherland_viscosity_pa_s(edge_temperature_k) / sutherland_viscosity_pa_s(wall_temperature_k);
+    let mu_e_mu_w = sutherland_viscosity_pa_s(edge_temperature_k)
+        / sutherland_viscosity_pa_s(wall_temperature_k);
     cf_incompressible(reynolds * mu_e_mu_w / f_c) / f_c
 }
 

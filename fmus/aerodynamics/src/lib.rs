@@ -14,8 +14,8 @@ arcc::fmi2_variables! {
     ambient_density_kg_m3: Real, Input, Continuous, "kg/m3", start Some(1.225), min 0.0, "Free-stream density, for the Reynolds number";
     ambient_temperature_k: Real, Input, Continuous, "K", start Some(288.15), min 1.0, "Free-stream static temperature, for viscosity and the skin-friction reference temperature";
     speed_m_s: Real, Input, Continuous, "m/s", start Some(0.0), min 0.0, "Earth-relative airspeed, for the Reynolds number";
-    alpha_rad: Real, Input, Continuous, "rad", start Some(0.0), min -1.5707963267948966, max 1.5707963267948966, "Angle of attack";
-    elevon_rad: Real, Input, Continuous, "rad", start Some(0.0), min -0.7853981633974483, max 0.7853981633974483, "Elevon deflection, trailing edge down positive";
+    alpha_rad: Real, Input, Continuous, "rad", start Some(0.0), min -std::f64::consts::FRAC_PI_2, max std::f64::consts::FRAC_PI_2, "Angle of attack";
+    elevon_rad: Real, Input, Continuous, "rad", start Some(0.0), min -arcc::aero::ELEVON_MAX_RAD, max arcc::aero::ELEVON_MAX_RAD, "Elevon deflection, trailing edge down positive";
     nozzle_exit_pressure_ratio: Real, Input, Continuous, "", start Some(0.0), min 0.0, "Nozzle exit static pressure over ambient pressure (0: engine off)";
     nozzle_exit_mach: Real, Input, Continuous, "", start Some(0.0), min 0.0, "Nozzle exit Mach number (below 1: no plume)";
     lift_n: Real, Output, Continuous, "N", start None, "Lift, normal to the free stream in the pitch plane, upward positive", deps [mach, dynamic_pressure_pa, ambient_density_kg_m3, ambient_temperature_k, speed_m_s, alpha_rad, elevon_rad, nozzle_exit_pressure_ratio, nozzle_exit_mach];
@@ -92,18 +92,26 @@ impl Model for AeroModel {
     }
 
     fn initialize(&mut self, values: &Values, _start_time_s: f64) -> Result<(), ModelError> {
-        let aero = Aerodynamics::new(vehicle_from(values)).map_err(|e| ModelError::Error(e.to_string()))?;
+        let aero = Aerodynamics::new(vehicle_from(values))
+            .map_err(|e| ModelError::Error(e.to_string()))?;
         self.aero = Some(aero);
         Ok(())
     }
 
     fn update_outputs(&mut self, v: &mut Values) -> Result<(), ModelError> {
         let Some(aero) = self.aero else {
-            return Err(ModelError::Error("aerodynamics evaluated before initialization".into()));
+            return Err(ModelError::Error(
+                "aerodynamics evaluated before initialization".into(),
+            ));
         };
         let length_m = aero.vehicle().reference_length_m;
         let te = v.real(Vr::ambient_temperature_k);
-        let re = friction::reynolds_number(v.real(Vr::ambient_density_kg_m3), v.real(Vr::speed_m_s), length_m, te);
+        let re = friction::reynolds_number(
+            v.real(Vr::ambient_density_kg_m3),
+            v.real(Vr::speed_m_s),
+            length_m,
+            te,
+        );
         let cond = FlightCondition {
             mach: v.real(Vr::mach),
             alpha_rad: v.real(Vr::alpha_rad),
@@ -115,7 +123,9 @@ impl Model for AeroModel {
         };
         let err = |e: arcc::aero::AeroError| ModelError::Error(e.to_string());
         let k = aero.evaluate(&cond).map_err(err)?;
-        let f = aero.forces(&k, v.real(Vr::dynamic_pressure_pa)).map_err(err)?;
+        let f = aero
+            .forces(&k, v.real(Vr::dynamic_pressure_pa))
+            .map_err(err)?;
         v.set_real(Vr::lift_n, f.lift_n);
         v.set_real(Vr::drag_n, f.drag_n);
         v.set_real(Vr::aero_moment_nm, f.moment_nm);

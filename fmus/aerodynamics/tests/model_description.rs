@@ -6,7 +6,11 @@ use arcc::fmi2::description::{documentation_html, model_description};
 use std::path::Path;
 
 fn root() -> &'static Path {
-    Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap().parent().unwrap()
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .unwrap()
+        .parent()
+        .unwrap()
 }
 
 #[test]
@@ -17,9 +21,16 @@ fn regress_model_description_matches_code() {
         std::fs::create_dir_all(path.parent().unwrap()).unwrap();
         std::fs::write(&path, &xml).unwrap();
     }
-    let committed = std::fs::read_to_string(&path)
-        .unwrap_or_else(|e| panic!("{}: {e} (run with ARCC_BLESS=1 to write it)", path.display()));
-    assert_eq!(committed, xml, "modeldescriptions/aerodynamics.xml is stale: run with ARCC_BLESS=1");
+    let committed = std::fs::read_to_string(&path).unwrap_or_else(|e| {
+        panic!(
+            "{}: {e} (run with ARCC_BLESS=1 to write it)",
+            path.display()
+        )
+    });
+    assert_eq!(
+        committed, xml,
+        "modeldescriptions/aerodynamics.xml is stale: run with ARCC_BLESS=1"
+    );
 }
 
 #[test]

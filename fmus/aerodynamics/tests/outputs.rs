@@ -50,5 +50,8 @@ fn bad_parameter_fails_initialization_by_name() {
     let mut v = values();
     v.set_real(Vr::cg_m, 80.0);
     let e = AeroModel::new().initialize(&v, 0.0).unwrap_err();
-    assert!(matches!(&e, ModelError::Error(m) if m.contains("cg_m")), "{e:?}");
+    assert!(
+        matches!(&e, ModelError::Error(m) if m.contains("cg_m")),
+        "{e:?}"
+    );
 }
