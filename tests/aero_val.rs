@@ -106,7 +106,8 @@ fn val_compressible_friction_against_van_driest_ii_and_reference_temperature() {
     // do not enter. Against the independent Van Driest II with Kármán–Schoenherr, adiabatic and
     // cooled walls, M 1–10, Re 1e7–1e9: 4 %, the bound on the two incompressible laws' difference
     // (previous test) at the transformed Reynolds number. Against Sommer & Short's reference temperature,
-    // M 1–3: 12 %, the spread Hopkins & Inouye (1971) report between the two methods there
+    // M 1–3: 12 %, the spread between reference-temperature methods and Van Driest II seen in
+    // comparisons such as Hopkins & Inouye (1971)
     // (reference-temperature methods fall further below Van Driest II at higher Mach).
     let te = 220.0;
     for re in [1e7, 1e8, 1e9] {
