@@ -3,6 +3,7 @@
 
 use clap::{Parser, Subcommand};
 
+mod aero;
 mod atmosphere;
 mod equilibrium;
 mod package;
@@ -23,6 +24,8 @@ pub struct Cli {
 pub enum Command {
     /// Build the FMU crates in release and write target/fmu/<id>.fmu.
     Package(package::Args),
+    /// Aerodynamic coefficients and forces of the default vehicle at one flight condition.
+    Aero(aero::Args),
     /// The U.S. Standard Atmosphere 1976 at one geometric altitude.
     Atmosphere(atmosphere::Args),
     /// LO2/LH2 rocket performance: chamber, throat, exit, c*, Cf and Isp.
@@ -35,6 +38,7 @@ pub enum Command {
 pub fn run(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
         Command::Package(a) => package::run(a),
+        Command::Aero(a) => aero::run(a),
         Command::Atmosphere(a) => atmosphere::run(a),
         Command::Rocket(a) => rocket::run(a),
         Command::Equilibrium(a) => equilibrium::run(a),
