@@ -8,8 +8,13 @@
 //! under `fmus/` use to become FMI 2.0 co-simulation FMUs.
 #![deny(missing_docs)]
 
+pub mod aero;
+pub mod atmosphere;
 pub mod cli;
+pub mod dynamics;
 pub mod fmi2;
 pub mod master;
 pub mod packaging;
+pub mod plot;
+pub mod thermo;
 pub mod units;

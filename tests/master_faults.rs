@@ -145,15 +145,20 @@ fn instantiate_null_is_named() {
 #[test]
 fn tolerant_model_description_loads() {
     let d = scratch("tolerant");
-    let xml = xml("mt_gain")
+    let plain = xml("mt_gain");
+    let xml = plain
         .replace(
             "<fmiModelDescription ",
             "<fmiModelDescription xmlns:xsi=\"http://www.w3.org/2001/XMLSchema-instance\" xsi:noNamespaceSchemaLocation=\"fmi2ModelDescription.xsd\" vendorAttribute=\"x\" ",
         )
         .replace(
-            "<UnitDefinitions>",
-            "<VendorAnnotations><Tool name=\"OpenModelica\"><Anything deep=\"1\"><More/></Anything></Tool></VendorAnnotations>\n  <UnitDefinitions>",
+            "<LogCategories>",
+            "<VendorAnnotations><Tool name=\"OpenModelica\"><Anything deep=\"1\"><More/></Anything></Tool></VendorAnnotations>\n  <LogCategories>",
         );
+    assert!(
+        xml.contains("xmlns:xsi") && xml.contains("<VendorAnnotations>"),
+        "the edits must apply"
+    );
     let p = package(&d, "tolerant", "mt_gain", &xml, &library("mt_gain"));
     let fmu = Fmu::open(&p).unwrap();
     assert_eq!(fmu.description.model_identifier, "mt_gain");

@@ -71,9 +71,10 @@ fn val_ssp2_archive_with_ssv_and_transformation() {
 #[test]
 fn val_unit_factor_and_offset_convert() {
     let d = scratch("units");
+    // mt_gain is dimensionless, so it has no UnitDefinitions of its own: add them.
     let xml_src = xml("mt_gain").replace(
-        "<UnitDefinitions>",
-        "<UnitDefinitions>\n    <Unit name=\"degC\"><BaseUnit K=\"1\" offset=\"273.15\"/></Unit>\n    <Unit name=\"mK\"><BaseUnit K=\"1\" factor=\"0.001\"/></Unit>",
+        "<LogCategories>",
+        "<UnitDefinitions>\n    <Unit name=\"degC\"><BaseUnit K=\"1\" offset=\"273.15\"/></Unit>\n    <Unit name=\"mK\"><BaseUnit K=\"1\" factor=\"0.001\"/></Unit></UnitDefinitions>\n  <LogCategories>",
     );
     let src = xml_src.replace(
         r#"name="y" valueReference="3" description="Output k u + b" causality="output" variability="continuous" initial="calculated"><Real/>"#,

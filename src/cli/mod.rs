@@ -3,11 +3,16 @@
 
 use clap::{Parser, Subcommand};
 
+mod aero;
+mod atmosphere;
 mod check;
+mod equilibrium;
 mod inspect;
 mod package;
+mod rocket;
 mod run;
 mod sweep;
+mod thermo_json;
 
 /// arcc-cosim: ARCC spaceplane ascent as FMI 2.0 co-simulation units.
 #[derive(Debug, Parser)]
@@ -23,6 +28,14 @@ pub struct Cli {
 pub enum Command {
     /// Build the FMU crates in release and write target/fmu/<id>.fmu.
     Package(package::Args),
+    /// Aerodynamic coefficients and forces of the default vehicle at one flight condition.
+    Aero(aero::Args),
+    /// The U.S. Standard Atmosphere 1976 at one geometric altitude.
+    Atmosphere(atmosphere::Args),
+    /// LO2/LH2 rocket performance: chamber, throat, exit, c*, Cf and Isp.
+    Rocket(rocket::Args),
+    /// Chemical equilibrium of an H/O/N/Ar mixture at (T,p), (h,p) or (s,p).
+    Equilibrium(equilibrium::Args),
     /// Simulate an SSP system (.ssd or .ssp) and write CSV results.
     Run(Box<run::Args>),
     /// Print an FMU's identity and variable table.
@@ -37,6 +50,10 @@ pub enum Command {
 pub fn run(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
         Command::Package(a) => package::run(a),
+        Command::Aero(a) => aero::run(a),
+        Command::Atmosphere(a) => atmosphere::run(a),
+        Command::Rocket(a) => rocket::run(a),
+        Command::Equilibrium(a) => equilibrium::run(a),
         Command::Run(a) => run::run(*a),
         Command::Inspect(a) => inspect::run(a),
         Command::Check(a) => check::run(a),

@@ -215,3 +215,50 @@ pub fn documentation_html<M: Model>() -> String {
     let _ = writeln!(h, "</table></body></html>");
     h
 }
+
+/// The first line (1-based) where two texts differ, with both versions of it.
+pub fn first_difference(committed: &str, rendered: &str) -> Option<(usize, String, String)> {
+    if committed == rendered {
+        return None;
+    }
+    let (a, b): (Vec<&str>, Vec<&str>) = (committed.lines().collect(), rendered.lines().collect());
+    let i = (0..a.len().max(b.len()))
+        .find(|&i| a.get(i) != b.get(i))
+        .unwrap_or(a.len().min(b.len()));
+    let get = |v: &[&str]| v.get(i).copied().unwrap_or("<end of file>").to_string();
+    Some((i + 1, get(&a), get(&b)))
+}
+
+/// Test helper for FMU crates: compares `modeldescriptions/<id>.xml` under `root` with the
+/// XML rendered from the code and panics with the first differing line. With `ARCC_BLESS=1`
+/// in the environment it writes the file instead.
+pub fn check_committed<M: Model>(root: &std::path::Path, id: &str) {
+    let path = root.join("modeldescriptions").join(format!("{id}.xml"));
+    let rendered = model_description::<M>();
+    if std::env::var_os("ARCC_BLESS").is_some() {
+        std::fs::write(&path, &rendered).expect("writing the model description");
+        return;
+    }
+    let committed = std::fs::read_to_string(&path).unwrap_or_else(|e| {
+        panic!(
+            "{}: {e} (run with ARCC_BLESS=1 to write it)",
+            path.display()
+        )
+    });
+    if let Some((line, file, code)) = first_difference(&committed, &rendered) {
+        panic!(
+            "{} line {line} disagrees with the code:\n  file: {file}\n  code: {code}\n\
+             if the code is right, run ARCC_BLESS=1 cargo test -p {id}",
+            path.display()
+        );
+    }
+    for (i, v) in M::variables().iter().enumerate() {
+        for d in v.depends_on.unwrap_or(&[]) {
+            assert!(
+                M::variables().iter().any(|w| w.name == *d),
+                "variable {i} `{}` depends on unknown `{d}`",
+                v.name
+            );
+        }
+    }
+}

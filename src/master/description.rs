@@ -557,9 +557,21 @@ mod tests {
 
     #[test]
     fn bad_index_and_missing_guid_are_malformed() {
-        let e = parse(&XML.replace(r#"index="2""#, r#"index="9""#), Path::new("m.xml")).unwrap_err();
-        assert!(e.to_string().contains("ModelStructure index `9` is not in 1..=3"), "{e}");
+        let e = parse(
+            &XML.replace(r#"index="2""#, r#"index="9""#),
+            Path::new("m.xml"),
+        )
+        .unwrap_err();
+        assert!(
+            e.to_string()
+                .contains("ModelStructure index `9` is not in 1..=3"),
+            "{e}"
+        );
         let e = parse(&XML.replace(r#"guid="{g}""#, ""), Path::new("m.xml")).unwrap_err();
-        assert!(e.to_string().contains("m.xml: malformed XML: no guid attribute"), "{e}");
+        assert!(
+            e.to_string()
+                .contains("m.xml: malformed XML: no guid attribute"),
+            "{e}"
+        );
     }
 }

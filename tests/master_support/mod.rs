@@ -18,15 +18,9 @@ pub fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
 }
 
-/// The model description a test FMU library reports through `mt_model_description`.
+/// The model description a test FMU library renders (`arcc_model_description`).
 fn xml_of(lib: &Path) -> String {
-    // SAFETY: our own test library; the function returns a static NUL-terminated string.
-    unsafe {
-        let l = libloading::Library::new(lib).unwrap();
-        let f: libloading::Symbol<'_, extern "C" fn() -> *const std::ffi::c_char> =
-            l.get(b"mt_model_description\0").unwrap();
-        std::ffi::CStr::from_ptr(f()).to_string_lossy().into_owned()
-    }
+    arcc::packaging::library_text(lib, "arcc_model_description").unwrap()
 }
 
 /// The directory holding `<id>.fmu` for every test FMU, built once per test binary.
