@@ -1,0 +1,47 @@
+//! The master on the project's own FMUs: examples/master_takeoff.
+
+mod master_support;
+
+use arcc::master::results::Table;
+use arcc::master::{self, Options, Wiring};
+use master_support::*;
+
+/// vehicle_dynamics + aerodynamics + the test rocket: the wiring, the external .ssv and the
+/// mass flow all arrive. The vehicle's mass must fall by exactly the engine's 700 kg/s
+/// (conservation of mass; the engine parameters are those of engine.ssv).
+#[test]
+fn val_takeoff_system_conserves_mass() {
+    let _ = fmu_dir();
+    let root = root();
+    let ids = vec!["vehicle_dynamics".to_string(), "aerodynamics".to_string()];
+    arcc::packaging::cargo_build_release(&root, &ids).unwrap();
+    for id in &ids {
+        arcc::packaging::package(&root, id).unwrap();
+    }
+    let ssd = root.join("examples/master_takeoff/SystemStructure.ssd");
+    let w = Wiring::load(&ssd, &[]).unwrap();
+    let opts = Options {
+        stop_time_s: Some(10.0),
+        record: vec![
+            "vehicle_dynamics.mass_kg".into(),
+            "aerodynamics.drag_n".into(),
+        ],
+        ..Options::default()
+    };
+    let mut t = Table::default();
+    let s = master::run(&w, &opts, &mut t).unwrap();
+    assert_eq!(s.steps, 500);
+    let m0 = t.rows[0][1];
+    for r in &t.rows {
+        // The dynamics integrate a constant flow exactly; 1e-9 relative covers rounding.
+        let expected = m0 - 700.0 * r[0];
+        assert!(
+            (r[1] - expected).abs() <= 1e-9 * m0,
+            "t = {} s: {} kg, expected {expected}",
+            r[0],
+            r[1]
+        );
+    }
+    // The aerodynamics FMU answers the speed the dynamics publish: drag grows from zero.
+    assert!(t.rows.last().unwrap()[2] > 0.0 && t.rows[0][2].abs() < 1e-6);
+}
