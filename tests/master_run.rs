@@ -241,3 +241,45 @@ fn regress_variable_steps_adapt() {
     assert!((t.rows.last().unwrap()[0] - 100.0).abs() < 1e-9);
     assert!(s.steps < 1000, "{} steps", s.steps);
 }
+
+/// x' = -x through a gain (k = -1) and an integrator that holds its input over the step:
+/// explicit coupling is forward Euler, x_n = (1 - h)^n; iterating each step to agreement is
+/// backward Euler, x_n = (1 + h)^-n (both exact for this test's discrete schemes).
+#[test]
+fn val_coupling_iteration_is_backward_euler() {
+    let d = scratch("iterate");
+    let ssd = write_ssd(
+        &d,
+        &[
+            Comp("i", fmu("mt_integrator"), &[("x0", 1.0)]),
+            Comp("g", fmu("mt_gain"), &[("k", -1.0)]),
+        ],
+        &[("i.x", "g.u"), ("g.y", "i.u")],
+        1.0,
+        0.1,
+    );
+    let explicit = Options {
+        algorithm: Some(Algorithm::Jacobi),
+        ..Options::default()
+    };
+    let (_, t) = run_table(&ssd, &explicit);
+    let x = col(&t, "i.x");
+    // 10 multiplications: rounding stays below 1e-14.
+    assert!(
+        (t.rows[10][x] - 0.9f64.powi(10)).abs() < 1e-14,
+        "{}",
+        t.rows[10][x]
+    );
+    let implicit = Options {
+        coupling_iterations: 60,
+        ..explicit
+    };
+    let (s, t) = run_table(&ssd, &implicit);
+    // The iteration stops at a change of 1e-12 relative, and contracts by h = 0.1 per pass.
+    assert!(
+        (t.rows[10][x] - 1.1f64.powi(-10)).abs() < 1e-11,
+        "{}",
+        t.rows[10][x]
+    );
+    assert!(s.loop_evaluations > 100);
+}

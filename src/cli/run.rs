@@ -51,6 +51,10 @@ pub struct Args {
     /// The plot file (SVG).
     #[arg(long, default_value = "results.svg")]
     pub plot_out: PathBuf,
+    /// Repeat each fixed step from the restored FMU states with its end-of-step inputs, up to
+    /// N times, until the exchanged values agree (implicit coupling; needs FMU state support).
+    #[arg(long, value_name = "N", default_value_t = 0)]
+    pub iterate: usize,
     /// Do not save FMU states before each step (a Discard then ends the run).
     #[arg(long)]
     pub no_rollback: bool,
@@ -78,6 +82,7 @@ impl Args {
             record: self.record.clone(),
             stop_when: self.stop_when.clone(),
             rollback: !self.no_rollback,
+            coupling_iterations: self.iterate,
             profile: true,
             progress: !self.json,
             ..Options::default()

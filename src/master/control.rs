@@ -96,6 +96,11 @@ fn run_inner(
     }
     let tolerance = opts.tolerance.or(w.ssp.settings.variable_step_tolerance);
     let mut sim = Simulation::new(w, opts)?;
+    if opts.coupling_iterations > 0 && !sim.can_rollback {
+        return Err(MasterError::Setting(
+            "coupling iterations need every FMU to save and restore its state (canGetAndSetFMUstate)".into(),
+        ));
+    }
     if tolerance.is_some() && !sim.can_rollback {
         return Err(MasterError::Setting(
             "variable steps need every FMU to save and restore its state (canGetAndSetFMUstate)"
@@ -189,7 +194,11 @@ fn fixed(
             if sim.can_rollback {
                 sim.save()?;
             }
-            match sim.attempt(ts, te - ts)? {
+            let mut outcome = sim.attempt(ts, te - ts)?;
+            if matches!(outcome, Attempt::Done) && opts.coupling_iterations > 0 {
+                outcome = iterate(sim, opts, ts, te - ts)?;
+            }
+            match outcome {
                 Attempt::Done => {
                     if let Some(r) = accept(sim, sink, te)? {
                         return Ok((te, r));
@@ -220,6 +229,37 @@ fn fixed(
         progress.update(tb);
     }
     Ok((stop, "stop time reached".into()))
+}
+
+/// Repeats the step from the saved FMU states with the inputs of its end until they agree
+/// (a fixed point of the coupling: implicit in the exchanged values).
+fn iterate(sim: &mut Simulation<'_>, opts: &Options, ts: f64, h: f64) -> Result<Attempt> {
+    let (mut prev, mut now) = (Vec::new(), Vec::new());
+    sim.link_targets(&mut prev);
+    let mut change = f64::INFINITY;
+    for _ in 0..opts.coupling_iterations {
+        sim.restore_fmus()?;
+        sim.summary.loop_evaluations += 1;
+        if let Attempt::Discarded(c) = sim.attempt(ts, h)? {
+            return Ok(Attempt::Discarded(c));
+        }
+        sim.link_targets(&mut now);
+        change = prev
+            .iter()
+            .zip(&now)
+            .map(|(a, b)| (a - b).abs() / b.abs().max(1.0))
+            .fold(0.0, f64::max);
+        if change <= opts.coupling_tolerance {
+            return Ok(Attempt::Done);
+        }
+        std::mem::swap(&mut prev, &mut now);
+    }
+    Err(MasterError::LoopDiverged {
+        variables: sim.link_names(),
+        time_s: ts,
+        iterations: opts.coupling_iterations,
+        residual: change,
+    })
 }
 
 #[allow(clippy::too_many_arguments)]

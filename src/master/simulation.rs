@@ -70,6 +70,11 @@ pub struct Options {
     pub loops: LoopSettings,
     /// How many times a step may be halved after fmi2Discard.
     pub max_halvings: u32,
+    /// Fixed steps: repeat each macro step from the restored FMU states with the inputs of
+    /// its end, up to this many times, until the inputs agree (implicit coupling). 0: off.
+    pub coupling_iterations: usize,
+    /// Agreement of the coupling iteration, relative.
+    pub coupling_tolerance: f64,
 }
 
 impl Default for Options {
@@ -90,6 +95,8 @@ impl Default for Options {
             progress: false,
             loops: LoopSettings::default(),
             max_halvings: 12,
+            coupling_iterations: 0,
+            coupling_tolerance: 1e-12,
         }
     }
 }
@@ -367,6 +374,27 @@ impl<'w> Simulation<'w> {
         }
         self.ports.values.copy_from_slice(&self.saved);
         Ok(())
+    }
+
+    /// Restores the FMU states only, keeping the slots (the newest outputs) for a repeat of
+    /// the step with end-of-step inputs.
+    pub(crate) fn restore_fmus(&mut self) -> Result<()> {
+        for (i, s) in self.inst.iter_mut().zip(&self.states) {
+            i.restore_state(*s)?;
+        }
+        Ok(())
+    }
+
+    /// What every linked input would be from the current outputs.
+    pub(crate) fn link_targets(&self, out: &mut Vec<f64>) {
+        out.clear();
+        out.extend((0..self.w.links.len()).map(|k| self.ports.link_target_value(self.w, k)));
+    }
+
+    /// The names of the linked inputs, for messages.
+    pub(crate) fn link_names(&self) -> String {
+        let names: Vec<String> = self.w.links.iter().map(|l| self.w.name(l.to)).collect();
+        names.join(", ")
     }
 
     /// The current recorded values.
