@@ -115,6 +115,7 @@ fn main() {
         move |n: u64| {
             let opts = Options {
                 algorithm: Some(alg),
+                parallel: std::env::var_os("ARCC_BENCH_PARALLEL").is_some(),
                 stop_time_s: Some(n as f64 * H_S),
                 step_s: Some(H_S),
                 rollback,
@@ -127,6 +128,10 @@ fn main() {
     let gs_ns = measure(steps, run(Algorithm::GaussSeidel, false));
     let jacobi_ns = measure(steps, run(Algorithm::Jacobi, false));
     let gs_rollback_ns = measure(steps, run(Algorithm::GaussSeidel, true));
+    // Parallel Jacobi: rayon threads, one hand-off per step.
+    std::env::set_var("ARCC_BENCH_PARALLEL", "1");
+    let parallel_ns = measure(steps / 10, run(Algorithm::Jacobi, false));
+    std::env::remove_var("ARCC_BENCH_PARALLEL");
 
     println!("Master, four-FMU chain, ns per macro step ({steps} steps, median of 5):");
     println!("  equations called directly in Rust     {direct_ns:10.1}");
@@ -134,6 +139,7 @@ fn main() {
     println!("  master, Gauss-Seidel                   {gs_ns:10.1}   (+{:.1} ns per FMU over direct, +{:.1} over FMI by hand)", (gs_ns - direct_ns) / 4.0, (gs_ns - by_hand_ns) / 4.0);
     println!("  master, Jacobi                         {jacobi_ns:10.1}   (+{:.1} ns per FMU over direct)", (jacobi_ns - direct_ns) / 4.0);
     println!("  master, Gauss-Seidel with rollback     {gs_rollback_ns:10.1}   (FMU states saved every step)");
+    println!("  master, Jacobi on rayon threads        {parallel_ns:10.1}");
 
     let python = std::path::Path::new("/work/venv/bin/python");
     let python = if python.is_file() {
