@@ -3,7 +3,7 @@
 //! Jacobi coupling, algebraic-loop solving, variable steps and rollback.
 //!
 //! The pieces, in the order a run uses them: [`fmu`] (unzip, [`description`], [`library`]),
-//! [`instance`] (safe calls), [`ssp`] (the system file), [`system`] (resolution and
+//! [`instance`] (safe calls), [`ssp`] and [`ssv`] (the system file), [`system`] (resolution and
 //! [`check`]s), [`graph`] (Tarjan SCCs and the evaluation order), [`simulation`] (the
 //! algorithms), [`results`] (CSV) and [`plot`].
 
@@ -17,11 +17,14 @@ pub mod instance;
 pub mod library;
 pub mod logger;
 pub mod loops;
+pub mod options;
 pub mod plot;
 pub mod ports;
 pub mod results;
+pub mod schema;
 pub mod simulation;
 pub mod ssp;
+pub mod ssv;
 pub mod stop;
 pub mod system;
 pub mod xml;

@@ -6,6 +6,7 @@ use super::error::{MasterError, Result};
 use super::graph::{self, Block, Plan};
 use super::instance::{Instance, Outcome};
 use super::loops::{LoopSettings, LoopSolve};
+pub use super::options::{Algorithm, Options};
 use super::ports::Ports;
 use super::results::Summary;
 use super::ssp::Value;
@@ -14,92 +15,6 @@ use super::system::{VarRef, Wiring};
 use crate::fmi2::ffi::{fmi2FMUstate, fmi2Warning};
 use rayon::prelude::*;
 use std::time::{Duration, Instant};
-
-/// The coupling algorithm.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Algorithm {
-    /// Components step one after the other, each with the newest outputs of those before it.
-    GaussSeidel,
-    /// Every component steps from the same communication point.
-    Jacobi,
-}
-
-impl std::str::FromStr for Algorithm {
-    type Err = MasterError;
-    fn from_str(s: &str) -> Result<Self> {
-        match s.to_ascii_lowercase().replace('_', "-").as_str() {
-            "gauss-seidel" | "gs" => Ok(Self::GaussSeidel),
-            "jacobi" => Ok(Self::Jacobi),
-            _ => Err(MasterError::Setting(format!(
-                "unknown algorithm `{s}` (gauss-seidel or jacobi)"
-            ))),
-        }
-    }
-}
-
-/// How to run a system; `None` fields come from the system file, then the FMUs' defaults.
-#[derive(Clone, Debug)]
-pub struct Options {
-    /// Start time (s).
-    pub start_time_s: Option<f64>,
-    /// Stop time (s).
-    pub stop_time_s: Option<f64>,
-    /// Macro step (s); the initial step with variable steps.
-    pub step_s: Option<f64>,
-    /// Coupling.
-    pub algorithm: Option<Algorithm>,
-    /// Jacobi: step the FMUs on parallel threads.
-    pub parallel: bool,
-    /// Error-controlled variable steps with this tolerance.
-    pub tolerance: Option<f64>,
-    /// Smallest step (s) for variable steps and Discard retries.
-    pub min_step_s: Option<f64>,
-    /// Largest variable step (s).
-    pub max_step_s: Option<f64>,
-    /// Variables to record (`component.variable`); empty: every output.
-    pub record: Vec<String>,
-    /// Stop conditions (`comp.var` or `comp.var < x`).
-    pub stop_when: Vec<String>,
-    /// Save FMU states before each step, so that a Discard can be retried.
-    pub rollback: bool,
-    /// Measure the time spent in each FMU.
-    pub profile: bool,
-    /// Show a progress bar on stderr for runs longer than a second.
-    pub progress: bool,
-    /// Algebraic-loop solver settings.
-    pub loops: LoopSettings,
-    /// How many times a step may be halved after fmi2Discard.
-    pub max_halvings: u32,
-    /// Fixed steps: repeat each macro step from the restored FMU states with the inputs of
-    /// its end, up to this many times, until the inputs agree (implicit coupling). 0: off.
-    pub coupling_iterations: usize,
-    /// Agreement of the coupling iteration, relative.
-    pub coupling_tolerance: f64,
-}
-
-impl Default for Options {
-    fn default() -> Self {
-        Self {
-            start_time_s: None,
-            stop_time_s: None,
-            step_s: None,
-            algorithm: None,
-            parallel: false,
-            tolerance: None,
-            min_step_s: None,
-            max_step_s: None,
-            record: Vec::new(),
-            stop_when: Vec::new(),
-            rollback: true,
-            profile: false,
-            progress: false,
-            loops: LoopSettings::default(),
-            max_halvings: 12,
-            coupling_iterations: 0,
-            coupling_tolerance: 1e-12,
-        }
-    }
-}
 
 /// What one step attempt did.
 pub(crate) enum Attempt {

@@ -6,6 +6,8 @@
 
 use super::description::{DefaultExperiment, UnitDefinition, VarKind};
 use super::error::{MasterError, Result};
+use super::ssv;
+pub use super::ssv::split_system_name;
 use super::xml::{self, Element};
 use std::path::{Path, PathBuf};
 
@@ -110,7 +112,7 @@ pub struct System {
     _unpacked: Option<tempfile::TempDir>,
 }
 
-fn bad(path: &Path, reason: impl Into<String>) -> MasterError {
+pub(crate) fn bad(path: &Path, reason: impl Into<String>) -> MasterError {
     MasterError::MalformedXml {
         path: path.to_path_buf(),
         reason: reason.into(),
@@ -129,12 +131,12 @@ fn num(path: &Path, el: &Element, attr: &str) -> Result<Option<f64>> {
     }
 }
 
-fn required<'a>(path: &Path, el: &'a Element, attr: &str) -> Result<&'a str> {
+pub(crate) fn required<'a>(path: &Path, el: &'a Element, attr: &str) -> Result<&'a str> {
     el.attr(attr)
         .ok_or_else(|| bad(path, format!("<{}> has no {attr} attribute", el.name)))
 }
 
-fn type_of(name: &str) -> Option<VarKind> {
+pub(crate) fn type_of(name: &str) -> Option<VarKind> {
     Some(match name {
         "Real" => VarKind::Real,
         "Integer" => VarKind::Integer,
@@ -146,7 +148,7 @@ fn type_of(name: &str) -> Option<VarKind> {
 }
 
 /// Resolves an SSP `source` URI against `dir`.
-fn resolve(dir: &Path, source: &str) -> PathBuf {
+pub(crate) fn resolve(dir: &Path, source: &str) -> PathBuf {
     let s = source
         .strip_prefix("file://")
         .or_else(|| source.strip_prefix("file:"))
@@ -159,7 +161,7 @@ fn resolve(dir: &Path, source: &str) -> PathBuf {
     }
 }
 
-fn read_text(path: &Path) -> Result<String> {
+pub(crate) fn read_text(path: &Path) -> Result<String> {
     std::fs::read_to_string(path).map_err(|e| MasterError::io(path, e))
 }
 
@@ -271,11 +273,11 @@ pub fn read(path: &Path) -> Result<System> {
             connectors,
         });
         if let Some(b) = el.child("ParameterBindings") {
-            bindings(&mut system, b, Some(&name), &dir, &shown)?;
+            ssv::bindings(&mut system, b, Some(&name), &dir, &shown)?;
         }
     }
     if let Some(b) = sys.child("ParameterBindings") {
-        bindings(&mut system, b, None, &dir, &shown)?;
+        ssv::bindings(&mut system, b, None, &dir, &shown)?;
     }
     for c in sys
         .child("Connections")
@@ -357,106 +359,4 @@ fn base_unit(path: &Path, el: Option<&Element>, unit: &str) -> Result<crate::uni
     b.factor = num(path, el, "factor")?.unwrap_or(1.0);
     b.offset = num(path, el, "offset")?.unwrap_or(0.0);
     Ok(b)
-}
-
-/// Applies the `ParameterBinding`s under `b`; `component` is set for component-level bindings.
-fn bindings(
-    system: &mut System,
-    b: &Element,
-    component: Option<&str>,
-    dir: &Path,
-    shown: &Path,
-) -> Result<()> {
-    for binding in b.children_named("ParameterBinding") {
-        let prefix = binding.attr("prefix").unwrap_or("");
-        let (set, origin) = if let Some(src) = binding.attr("source") {
-            let file = resolve(dir, src);
-            let text = read_text(&file)?;
-            (xml::parse(&text, &file)?, file)
-        } else {
-            let values = binding
-                .child("ParameterValues")
-                .and_then(|v| v.child("ParameterSet"))
-                .ok_or_else(|| {
-                    bad(
-                        shown,
-                        "a <ParameterBinding> has neither a source nor an inline <ParameterSet>",
-                    )
-                })?;
-            (values.clone(), shown.to_path_buf())
-        };
-        if set.name != "ParameterSet" {
-            return Err(bad(
-                &origin,
-                format!("expected <ParameterSet>, found <{}>", set.name),
-            ));
-        }
-        for p in set
-            .child("Parameters")
-            .map(|p| p.children.as_slice())
-            .unwrap_or(&[])
-        {
-            let full = format!("{prefix}{}", required(&origin, p, "name")?);
-            let Some(v) = p.children.iter().find(|c| type_of(&c.name).is_some()) else {
-                return Err(bad(
-                    &origin,
-                    format!("parameter `{full}` has no value element"),
-                ));
-            };
-            let text = required(&origin, v, "value")?;
-            let value = match v.name.as_str() {
-                "Real" => Value::Real(text.trim().parse().map_err(|_| {
-                    bad(
-                        &origin,
-                        format!("parameter `{full}`: `{text}` is not a number"),
-                    )
-                })?),
-                "Integer" | "Enumeration" => Value::Integer(text.trim().parse().map_err(|_| {
-                    bad(
-                        &origin,
-                        format!("parameter `{full}`: `{text}` is not an integer"),
-                    )
-                })?),
-                "Boolean" => Value::Boolean(match text.trim() {
-                    "true" | "1" => true,
-                    "false" | "0" => false,
-                    _ => {
-                        return Err(bad(
-                            &origin,
-                            format!("parameter `{full}`: `{text}` is not a boolean"),
-                        ))
-                    }
-                }),
-                _ => Value::String(text.to_string()),
-            };
-            let (comp, var) = match component {
-                Some(c) => (c.to_string(), full),
-                None => split_system_name(&system.components, &full)
-                    .ok_or_else(|| MasterError::System {
-                        path: origin.clone(),
-                        reason: format!("parameter `{full}` names no component of the system (expected component.variable)"),
-                    })?,
-            };
-            system.parameters.push(Parameter {
-                component: comp,
-                variable: var,
-                value,
-                origin: origin.clone(),
-            });
-        }
-    }
-    Ok(())
-}
-
-/// Splits `comp.var` at the longest component name that prefixes it.
-pub fn split_system_name(components: &[Component], full: &str) -> Option<(String, String)> {
-    components
-        .iter()
-        .filter(|c| {
-            full.len() > c.name.len() + 1
-                && full.starts_with(&c.name)
-                && full.as_bytes()[c.name.len()] == b'.'
-        })
-        .max_by_key(|c| c.name.len())
-        .map(|c| (c.name.clone(), full[c.name.len() + 1..].to_string()))
 }
