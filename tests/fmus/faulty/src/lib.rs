@@ -1,5 +1,6 @@
 //! Test FMU `mt_faulty`: an integrator `x' = u` that returns fmi2Discard for steps longer
-//! than `max_step_s` and fmi2Error for a step that reaches `error_time_s`.
+//! than `max_step_s`, fmi2Error for a step that reaches `error_time_s`, and panics (which the
+//! export layer turns into fmi2Fatal) for a step that reaches `panic_time_s`.
 
 use arcc::fmi2::{Model, ModelError, Values, Variable};
 use serde::{Deserialize, Serialize};
@@ -8,6 +9,7 @@ arcc::fmi2_variables! {
     u: Real, Input, Continuous, "", start Some(1.0), "Rate";
     max_step_s: Real, Parameter, Fixed, "s", start Some(1e300), "Longest step accepted";
     error_time_s: Real, Parameter, Fixed, "s", start Some(1e300), "Time at which a step fails";
+    panic_time_s: Real, Parameter, Fixed, "s", start Some(1e300), "Time at which a step panics";
     x: Real, Output, Continuous, "", start None, "Integral of u", deps [];
     steps: Integer, Output, Discrete, "", start None, "Accepted steps", deps [];
 }
@@ -53,6 +55,12 @@ impl Model for Faulty {
                 "planned failure at error_time_s = {} s",
                 v.real(Vr::error_time_s)
             )));
+        }
+        if t + h >= v.real(Vr::panic_time_s) * (1.0 - 1e-12) {
+            panic!(
+                "planned panic at panic_time_s = {} s",
+                v.real(Vr::panic_time_s)
+            );
         }
         self.x += v.real(Vr::u) * h;
         self.steps += 1;
