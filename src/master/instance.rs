@@ -39,6 +39,7 @@ pub struct Instance {
     pub fmu: Arc<Fmu>,
     component: fmi2Component,
     env: Box<LogEnv>,
+    callbacks: Box<fmi2CallbackFunctions>,
     /// Set once a call returned fmi2Fatal, or fmi2Error: no further calls but freeing.
     pub fatal: bool,
     /// Set once a call returned fmi2Error.
@@ -61,8 +62,8 @@ impl Instance {
             .map_err(|_| MasterError::Setting(format!("instance name `{name}` contains NUL")))?;
         let guid = CString::new(fmu.description.guid.as_str()).unwrap_or_default();
         let res = CString::new(fmu.resource_uri.as_str()).unwrap_or_default();
-        // SAFETY: every pointer is valid for the call; the callback table is leaked below
-        // because FMI 2.0 lets the FMU keep the pointer for its lifetime.
+        // SAFETY: every pointer is valid for the call; the callback table and the environment
+        // live in the Instance, as long as the FMU instance (FMI 2.0 lets it keep them).
         let component = unsafe {
             (fmu.library.instantiate)(
                 cname.as_ptr(),
@@ -74,7 +75,6 @@ impl Instance {
                 fmi2False,
             )
         };
-        Box::leak(callbacks);
         if component.is_null() {
             let log = env.take_tail();
             if log.to_lowercase().contains("guid") {
@@ -95,6 +95,7 @@ impl Instance {
             fmu,
             component,
             env,
+            callbacks,
             fatal: false,
             errored: false,
             time_s: 0.0,
@@ -327,6 +328,12 @@ impl Drop for Instance {
     fn drop(&mut self) {
         if self.fatal {
             // fmi2Fatal: "it is not possible to call any other function" (FMI 2.0, 2.1.3).
+            // The instance is never freed, so what it may still point to must stay alive.
+            let env = std::mem::replace(&mut self.env, LogEnv::new(fmi2Fatal));
+            std::mem::forget(env);
+            let copy = Box::new(*self.callbacks);
+            let cb = std::mem::replace(&mut self.callbacks, copy);
+            std::mem::forget(cb);
             return;
         }
         // SAFETY: a live instance, freed once.

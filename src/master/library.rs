@@ -84,6 +84,15 @@ impl Library {
                 path: fmu.to_path_buf(),
                 library: rel.to_string(),
                 reason: match std::error::Error::source(&e) {
+                    Some(cause)
+                        if cause.to_string().contains("undefined symbol: _Py")
+                            || cause.to_string().contains("undefined symbol: Py") =>
+                    {
+                        format!(
+                            "{e}: {cause} (a PythonFMU binary: preload the interpreter's \
+                             libpython3.x.so with LD_PRELOAD and set PYTHONPATH)"
+                        )
+                    }
                     Some(cause) => format!("{e}: {cause}"),
                     None => e.to_string(),
                 },
