@@ -101,6 +101,18 @@ fn run_inner(
             "coupling iterations need every FMU to save and restore its state (canGetAndSetFMUstate)".into(),
         ));
     }
+    let fixed_only: Vec<String> = w
+        .components
+        .iter()
+        .filter(|c| !c.fmu.description.can_handle_variable_step)
+        .map(|c| c.name.clone())
+        .collect();
+    if tolerance.is_some() && !fixed_only.is_empty() {
+        return Err(MasterError::Setting(format!(
+            "variable steps: {} cannot handle a variable communication step size",
+            fixed_only.join(", ")
+        )));
+    }
     if tolerance.is_some() && !sim.can_rollback {
         return Err(MasterError::Setting(
             "variable steps need every FMU to save and restore its state (canGetAndSetFMUstate)"
@@ -141,6 +153,21 @@ fn on_discard(sim: &mut Simulation<'_>, c: usize, t_s: f64) -> Result<Option<Str
             "{} ended the simulation (fmi2Terminated)",
             sim.inst[c].name
         )));
+    }
+    if !sim
+        .inst
+        .iter()
+        .all(|i| i.fmu.description.can_handle_variable_step)
+    {
+        return Err(MasterError::StepFailed {
+            time_s: t_s,
+            reason: format!(
+                "{} returned fmi2Discard, and a smaller step is not possible: not every FMU can \
+                 handle a variable communication step size{}",
+                sim.inst[c].name,
+                sim.inst[c].log_tail()
+            ),
+        });
     }
     if !sim.can_rollback {
         return Err(MasterError::StepFailed {
