@@ -240,6 +240,8 @@ fn regress_variable_steps_adapt() {
     assert_eq!(s.stop_reason, "stop time reached");
     assert!((t.rows.last().unwrap()[0] - 100.0).abs() < 1e-9);
     assert!(s.steps < 1000, "{} steps", s.steps);
+    // The thrust drops to zero at burnout (50 s): that step is rejected and retried smaller.
+    assert!(s.rejections > 0, "no rejection");
 }
 
 /// x' = -x through a gain (k = -1) and an integrator that holds its input over the step:
@@ -282,4 +284,51 @@ fn val_coupling_iteration_is_backward_euler() {
         t.rows[10][x]
     );
     assert!(s.loop_evaluations > 100);
+}
+
+/// x' = -x, x(0) = 1, through an integrator and a gain k = -1 with Jacobi coupling: the
+/// exact solution is x(1) = e^-1. Both error estimates must converge as the tolerance tightens
+/// (the coupling is first order, so the error falls roughly in proportion to the step).
+#[test]
+fn val_variable_steps_converge_to_the_exponential() {
+    let d = scratch("expdecay");
+    let ssd = write_ssd(
+        &d,
+        &[
+            Comp("i", fmu("mt_integrator"), &[("x0", 1.0)]),
+            Comp("g", fmu("mt_gain"), &[("k", -1.0)]),
+        ],
+        &[("i.x", "g.u"), ("g.y", "i.u")],
+        1.0,
+        0.01,
+    );
+    let exact = (-1.0f64).exp();
+    for (doubling, loose, tight) in [(false, 1e-2, 1e-4), (true, 1e-2, 1e-6)] {
+        let error = |tol: f64| {
+            let opts = Options {
+                algorithm: Some(Algorithm::Jacobi),
+                tolerance: Some(tol),
+                step_doubling: doubling,
+                max_step_s: Some(0.1),
+                ..Options::default()
+            };
+            let (s, t) = run_table(&ssd, &opts);
+            assert_eq!(s.stop_reason, "stop time reached");
+            let last = t.rows.last().unwrap();
+            assert!((last[0] - 1.0).abs() < 1e-12);
+            ((last[col(&t, "i.x")] - exact).abs(), s.steps)
+        };
+        let ((e_loose, n_loose), (e_tight, n_tight)) = (error(loose), error(tight));
+        assert!(
+            n_tight > n_loose,
+            "doubling {doubling}: {n_loose} -> {n_tight} steps"
+        );
+        // A hundredfold (or more) tighter tolerance must cut the error at least fivefold.
+        assert!(
+            e_tight < e_loose / 5.0,
+            "doubling {doubling}: {e_loose} -> {e_tight}"
+        );
+        // First-order coupling with the tight tolerance: within 1e-3 of e^-1.
+        assert!(e_tight < 1e-3, "doubling {doubling}: {e_tight}");
+    }
 }

@@ -27,6 +27,9 @@ pub struct Args {
     /// Error-controlled variable macro steps with this relative tolerance.
     #[arg(long, value_name = "TOL")]
     pub variable_step: Option<f64>,
+    /// With --variable-step: estimate the error by step doubling instead of input change.
+    #[arg(long)]
+    pub step_doubling: bool,
     /// Smallest step (s) for variable steps.
     #[arg(long)]
     pub min_step: Option<f64>,
@@ -77,6 +80,7 @@ impl Args {
                 .transpose()?,
             parallel: self.parallel,
             tolerance: self.variable_step,
+            step_doubling: self.step_doubling,
             min_step_s: self.min_step,
             max_step_s: self.max_step,
             record: self.record.clone(),

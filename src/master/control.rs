@@ -304,10 +304,44 @@ fn variable(
     let h_max = opts.max_step_s.unwrap_or((stop - t0) / 10.0).max(h_min);
     let (mut t, mut h, mut err_prev) = (t0, h0.clamp(h_min, h_max), 1.0f64);
     let links = sim.ports.link_slots.clone();
+    let mut big: Vec<f64> = Vec::new();
     while t < stop - 1e-12 * stop.abs().max(1.0) {
         let h_try = h.min(stop - t);
         sim.save()?;
-        match sim.attempt(t, h_try)? {
+        let mut outcome = sim.attempt(t, h_try)?;
+        let mut err = 0.0;
+        if matches!(outcome, Attempt::Done) {
+            if opts.step_doubling {
+                // The same interval as two half steps from the restored state: their
+                // difference estimates the error of the single step.
+                big.clear();
+                big.extend_from_slice(&sim.ports.values);
+                sim.restore()?;
+                outcome = sim.attempt(t, h_try / 2.0)?;
+                if matches!(outcome, Attempt::Done) {
+                    outcome = sim.attempt(t + h_try / 2.0, h_try / 2.0)?;
+                }
+                err = sim
+                    .ports
+                    .values
+                    .iter()
+                    .zip(&big)
+                    .map(|(a, b)| (a - b).abs() / (tol * (1.0 + a.abs())))
+                    .fold(0.0, f64::max);
+            } else {
+                // The inputs were held at their values from t; their change over the step
+                // measures the coupling error of that zero-order hold.
+                err = links
+                    .iter()
+                    .enumerate()
+                    .map(|(k, &s)| {
+                        let (new, old) = (sim.ports.link_target_value(sim.w, k), sim.saved[s]);
+                        (new - old).abs() / (tol * (1.0 + new.abs()))
+                    })
+                    .fold(0.0, f64::max);
+            }
+        }
+        match outcome {
             Attempt::Discarded(c) => {
                 if let Some(r) = on_discard(sim, c, t)? {
                     return Ok((t, r));
@@ -324,15 +358,6 @@ fn variable(
                 }
             }
             Attempt::Done => {
-                // The inputs were held at their values from t; their change over the step
-                // measures the coupling error of that zero-order hold.
-                let err = links
-                    .iter()
-                    .map(|&s| {
-                        let (new, old) = (sim.ports.values[s], sim.saved[s]);
-                        (new - old).abs() / (tol * (1.0 + new.abs()))
-                    })
-                    .fold(0.0, f64::max);
                 if err > 1.0 && h_try > h_min * (1.0 + 1e-9) {
                     sim.summary.rejections += 1;
                     sim.restore()?;

@@ -40,6 +40,9 @@ pub struct Options {
     pub parallel: bool,
     /// Error-controlled variable steps with this tolerance.
     pub tolerance: Option<f64>,
+    /// Variable steps: estimate the error by step doubling (one step against two half
+    /// steps) instead of the change of the connected inputs.
+    pub step_doubling: bool,
     /// Smallest step (s) for variable steps and Discard retries.
     pub min_step_s: Option<f64>,
     /// Largest variable step (s).
@@ -74,6 +77,7 @@ impl Default for Options {
             algorithm: None,
             parallel: false,
             tolerance: None,
+            step_doubling: false,
             min_step_s: None,
             max_step_s: None,
             record: Vec::new(),
