@@ -108,6 +108,31 @@ fn main() {
             inst[3].get_real(&[x], &mut v).unwrap();
         }
     });
+    // One call of each kind on one gain, to show where the by-hand figure goes.
+    let per_call = |f: &mut dyn FnMut()| {
+        median(
+            (0..5)
+                .map(|_| {
+                    let t = Instant::now();
+                    for _ in 0..steps {
+                        f();
+                    }
+                    1e9 * t.elapsed().as_secs_f64() / steps as f64
+                })
+                .collect(),
+        )
+    };
+    let mut v = [0.0];
+    let get_ns = per_call(&mut || inst[1].get_real(&[y], &mut v).unwrap());
+    let set_get_ns = per_call(&mut || {
+        inst[1].set_real(&[u], &[1.0]).unwrap();
+        inst[1].get_real(&[y], &mut v).unwrap();
+    });
+    let mut tt = 0u64;
+    let step_ns = per_call(&mut || {
+        inst[1].do_step(tt as f64 * H_S, H_S).unwrap();
+        tt += 1;
+    });
     drop(inst);
 
     let w = &w;
@@ -136,6 +161,7 @@ fn main() {
     println!("Master, four-FMU chain, ns per macro step ({steps} steps, median of 5):");
     println!("  equations called directly in Rust     {direct_ns:10.1}");
     println!("  FMI calls by hand (no master)          {by_hand_ns:10.1}");
+    println!("    of which, on one gain: fmi2GetReal {get_ns:.1}, fmi2SetReal + fmi2GetReal {set_get_ns:.1} (output refresh), fmi2DoStep {step_ns:.1}");
     println!("  master, Gauss-Seidel                   {gs_ns:10.1}   (+{:.1} ns per FMU over direct, +{:.1} over FMI by hand)", (gs_ns - direct_ns) / 4.0, (gs_ns - by_hand_ns) / 4.0);
     println!("  master, Jacobi                         {jacobi_ns:10.1}   (+{:.1} ns per FMU over direct)", (jacobi_ns - direct_ns) / 4.0);
     println!("  master, Gauss-Seidel with rollback     {gs_rollback_ns:10.1}   (FMU states saved every step)");
