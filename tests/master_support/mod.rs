@@ -36,14 +36,10 @@ pub fn fmu_dir() -> &'static Path {
         for id in IDS {
             let so = target.join("release").join(format!("lib{id}.so"));
             let lib = std::fs::read(&so).unwrap();
-            arcc::packaging::write_fmu(
-                &dir.join(format!("{id}.fmu")),
-                id,
-                xml_of(&so).as_bytes(),
-                &lib,
-                None,
-            )
-            .unwrap();
+            // Written aside and renamed, so that a concurrent reader never sees half a file.
+            let tmp = dir.join(format!("{id}.fmu.{}", std::process::id()));
+            arcc::packaging::write_fmu(&tmp, id, xml_of(&so).as_bytes(), &lib, None).unwrap();
+            std::fs::rename(&tmp, dir.join(format!("{id}.fmu"))).unwrap();
         }
         dir
     })
