@@ -66,3 +66,4 @@ def test_fatal_makes_no_further_calls(tmp_path):
     assert "f: fmi2DoStep returned fmi2Fatal at t = 0.3" in p.stderr
     assert "planned panic at panic_time_s = 0.35" in p.stderr
     assert len(read_csv(out)) == 4
+
