@@ -12,5 +12,6 @@ pub mod atmosphere;
 pub mod cli;
 pub mod dynamics;
 pub mod fmi2;
+pub mod guidance;
 pub mod packaging;
 pub mod units;

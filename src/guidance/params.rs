@@ -1,0 +1,402 @@
+//! Parameters of the guidance, their defaults and their checks, and the guidance errors.
+
+use serde::{Deserialize, Serialize};
+
+/// Guidance parameters. Angles in rad, pressures in Pa, altitudes above the equatorial radius
+/// (the convention of the navigation's apoapsis and periapsis outputs).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct GuidanceParams {
+    /// Target periapsis altitude (m). Default 100 km.
+    pub target_periapsis_altitude_m: f64,
+    /// Target apoapsis altitude (m). Default 400 km.
+    pub target_apoapsis_altitude_m: f64,
+    /// Target inclination (rad). Default 30.4° (due-east launch from the default runway). It
+    /// is reached by the launch azimuth (the runway heading): the vehicle flies wings level and
+    /// has no out-of-plane control, so guidance only checks that it is reachable.
+    pub target_inclination_rad: f64,
+    /// Geodetic latitude of the runway (rad), same name as in vehicle_dynamics. Default 30.4°.
+    pub launch_latitude_rad: f64,
+    /// Altitude of the ascent burn's cutoff, the periapsis of the transfer orbit (m).
+    /// Default 100 km.
+    pub burnout_altitude_m: f64,
+    /// Dynamic pressure held in the constant-q phase (Pa). Default 50 kPa.
+    pub climb_dynamic_pressure_pa: f64,
+    /// Highest dynamic pressure allowed anywhere (Pa). Default 60 kPa.
+    pub max_dynamic_pressure_pa: f64,
+    /// Speed at which rotation starts on the runway (m/s). Default 120 m/s.
+    pub rotation_speed_m_s: f64,
+    /// Pitch held during the rotation (rad). Default 10°.
+    pub rotation_pitch_rad: f64,
+    /// Flight-path angle of the climb-out (rad). Default 12°.
+    pub climb_flight_path_angle_rad: f64,
+    /// Mach number that ends the constant-q acceleration. Default 6.
+    pub transition_mach: f64,
+    /// Altitude that ends the constant-q acceleration, whichever comes first (m). Default 40 km.
+    pub transition_altitude_m: f64,
+    /// Engine criterion: when positive, the transition also starts once the engine's air flow
+    /// falls below it after having exceeded it (kg/s). Default 0 (off).
+    pub transition_air_flow_kg_s: f64,
+    /// Gain of the flight-path loop, γ̇ = k (γ_cmd − γ) (1/s). Default 0.5.
+    pub flight_path_gain_1_s: f64,
+    /// Time constant of the dynamic-pressure loop of the constant-q phase (s). Default 4.
+    pub q_time_constant_s: f64,
+    /// Integral gain of the dynamic-pressure loop (1/s²). Default 0.02.
+    pub q_integral_gain_1_s2: f64,
+    /// Steepest flight-path angle the constant-q law may ask for (rad). Default 45°.
+    pub max_q_flight_path_angle_rad: f64,
+    /// Throttle reduction per unit of relative dynamic-pressure excess. Default 30.
+    pub q_throttle_gain: f64,
+    /// Flight-path angle that ends the pull-up and hands over to the steering law (rad).
+    /// Default 15°.
+    pub pullup_flight_path_angle_rad: f64,
+    /// Largest angle of attack commanded in the atmosphere (rad). Default 10°.
+    pub max_alpha_rad: f64,
+    /// Largest normal load factor from lift (g). Default 2.5.
+    pub max_normal_load_factor: f64,
+    /// Largest axial acceleration in rocket flight over g0, met by throttling. Default 4.
+    pub max_axial_load_factor: f64,
+    /// Lift-curve slope times reference area, the guidance's lift model L = q S CLα α (m²/rad).
+    /// Default 1750 (700 m² and 2.5 per rad).
+    pub lift_slope_area_m2_rad: f64,
+    /// Elevon pitching moment per dynamic pressure and per radian, S c Cm_δ (m³/rad); its
+    /// sign sets the elevon convention. Default −21000 (700 m², 60 m, Cm_δ = −0.5 per rad:
+    /// positive elevon, trailing edge down, pitches the nose down).
+    pub elevon_moment_m3_rad: f64,
+    /// Largest elevon deflection (rad). Default 20°.
+    pub max_elevon_rad: f64,
+    /// Largest reaction-control pitching moment (N·m). Default 5e6.
+    pub max_control_moment_nm: f64,
+    /// Dynamic pressure below which only reaction control is used (Pa). Default 500.
+    pub blend_low_dynamic_pressure_pa: f64,
+    /// Dynamic pressure above which only the elevon is used (Pa). Default 5 kPa.
+    pub blend_high_dynamic_pressure_pa: f64,
+    /// Pitch moment of inertia the controller assumes (kg·m²). Default 8e7 (vehicle_dynamics).
+    pub pitch_inertia_kg_m2: f64,
+    /// Natural frequency of the pitch loop (rad/s). Default 1.0.
+    pub pitch_natural_frequency_rad_s: f64,
+    /// Damping ratio of the pitch loop. Default 0.9.
+    pub pitch_damping_ratio: f64,
+    /// Integral gain of the pitch loop, in units of the natural frequency (1/s). Default 0.2.
+    pub pitch_integral_rate_1_s: f64,
+    /// Largest angular acceleration the integrator may hold (rad/s²), the anti-windup clamp.
+    /// Default 0.05.
+    pub max_integral_rad_s2: f64,
+    /// Rocket mixture ratio commanded (O/F). Default 6.
+    pub mixture_ratio: f64,
+    /// Throttle of the orbit insertion burn (0–1]. Default 0.1.
+    pub insertion_throttle: f64,
+}
+
+impl Default for GuidanceParams {
+    fn default() -> Self {
+        let deg = std::f64::consts::PI / 180.0;
+        Self {
+            target_periapsis_altitude_m: 100e3,
+            target_apoapsis_altitude_m: 400e3,
+            target_inclination_rad: 30.4 * deg,
+            launch_latitude_rad: 30.4 * deg,
+            burnout_altitude_m: 100e3,
+            climb_dynamic_pressure_pa: 50e3,
+            max_dynamic_pressure_pa: 60e3,
+            rotation_speed_m_s: 120.0,
+            rotation_pitch_rad: 10.0 * deg,
+            climb_flight_path_angle_rad: 12.0 * deg,
+            transition_mach: 6.0,
+            transition_altitude_m: 40e3,
+            transition_air_flow_kg_s: 0.0,
+            flight_path_gain_1_s: 0.5,
+            q_time_constant_s: 4.0,
+            q_integral_gain_1_s2: 0.02,
+            max_q_flight_path_angle_rad: 45.0 * deg,
+            q_throttle_gain: 30.0,
+            pullup_flight_path_angle_rad: 15.0 * deg,
+            max_alpha_rad: 10.0 * deg,
+            max_normal_load_factor: 2.5,
+            max_axial_load_factor: 4.0,
+            lift_slope_area_m2_rad: 1750.0,
+            elevon_moment_m3_rad: -21000.0,
+            max_elevon_rad: 20.0 * deg,
+            max_control_moment_nm: 5e6,
+            blend_low_dynamic_pressure_pa: 500.0,
+            blend_high_dynamic_pressure_pa: 5e3,
+            pitch_inertia_kg_m2: 8e7,
+            pitch_natural_frequency_rad_s: 1.0,
+            pitch_damping_ratio: 0.9,
+            pitch_integral_rate_1_s: 0.2,
+            max_integral_rad_s2: 0.05,
+            mixture_ratio: 6.0,
+            insertion_throttle: 0.1,
+        }
+    }
+}
+
+/// What can go wrong in guidance.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum GuidanceError {
+    /// A parameter is out of range, or the targets are impossible.
+    #[error("parameter `{name}` = {value} is invalid: {reason}")]
+    Parameter {
+        /// Parameter name.
+        name: &'static str,
+        /// Its value.
+        value: f64,
+        /// Why it is rejected.
+        reason: &'static str,
+    },
+    /// An input is NaN or infinite.
+    #[error("input `{name}` = {value} is not finite")]
+    Input {
+        /// Input name.
+        name: &'static str,
+        /// Its value.
+        value: f64,
+    },
+}
+
+fn check(
+    name: &'static str,
+    value: f64,
+    ok: bool,
+    reason: &'static str,
+) -> Result<(), GuidanceError> {
+    if ok && value.is_finite() {
+        Ok(())
+    } else {
+        Err(GuidanceError::Parameter {
+            name,
+            value,
+            reason,
+        })
+    }
+}
+
+impl GuidanceParams {
+    /// Checks every parameter and the feasibility of the target, naming the first culprit.
+    pub fn validate(&self) -> Result<(), GuidanceError> {
+        use std::f64::consts::{FRAC_PI_2, PI};
+        let p = self;
+        let (hp, ha) = (p.target_periapsis_altitude_m, p.target_apoapsis_altitude_m);
+        check(
+            "target_periapsis_altitude_m",
+            hp,
+            (80e3..=2.0e6).contains(&hp),
+            "must be within 80..2000 km (above the sensible atmosphere)",
+        )?;
+        check(
+            "target_apoapsis_altitude_m",
+            ha,
+            ha.is_finite() && ha <= 4.0e7,
+            "must be finite and below 40000 km",
+        )?;
+        check(
+            "target_periapsis_altitude_m",
+            hp,
+            hp <= ha,
+            "periapsis must not be above the apoapsis",
+        )?;
+        check(
+            "launch_latitude_rad",
+            p.launch_latitude_rad,
+            p.launch_latitude_rad.abs() <= FRAC_PI_2,
+            "must be within ±π/2",
+        )?;
+        check(
+            "target_inclination_rad",
+            p.target_inclination_rad,
+            (0.0..=PI).contains(&p.target_inclination_rad),
+            "must be within 0..π",
+        )?;
+        let i_min = p.launch_latitude_rad.abs();
+        let i_reach = p.target_inclination_rad >= i_min - 1e-9
+            && p.target_inclination_rad <= PI - i_min + 1e-9;
+        check("target_inclination_rad", p.target_inclination_rad, i_reach, "is below the launch latitude: without out-of-plane steering an inclination below |launch_latitude_rad| cannot be reached")?;
+        check(
+            "burnout_altitude_m",
+            p.burnout_altitude_m,
+            p.burnout_altitude_m >= 60e3 && p.burnout_altitude_m <= hp,
+            "must be within 60 km .. target_periapsis_altitude_m",
+        )?;
+        check(
+            "climb_dynamic_pressure_pa",
+            p.climb_dynamic_pressure_pa,
+            p.climb_dynamic_pressure_pa > 1e3
+                && p.climb_dynamic_pressure_pa <= p.max_dynamic_pressure_pa,
+            "must be within 1 kPa .. max_dynamic_pressure_pa",
+        )?;
+        check(
+            "max_dynamic_pressure_pa",
+            p.max_dynamic_pressure_pa,
+            p.max_dynamic_pressure_pa <= 2e5,
+            "must not exceed 200 kPa",
+        )?;
+        check(
+            "rotation_speed_m_s",
+            p.rotation_speed_m_s,
+            p.rotation_speed_m_s > 0.0 && p.rotation_speed_m_s < 400.0,
+            "must be within (0, 400) m/s",
+        )?;
+        check(
+            "rotation_pitch_rad",
+            p.rotation_pitch_rad,
+            p.rotation_pitch_rad > 0.0 && p.rotation_pitch_rad < 0.5,
+            "must be within (0, 0.5) rad",
+        )?;
+        check(
+            "climb_flight_path_angle_rad",
+            p.climb_flight_path_angle_rad,
+            p.climb_flight_path_angle_rad > 0.0 && p.climb_flight_path_angle_rad < 1.2,
+            "must be within (0, 1.2) rad",
+        )?;
+        check(
+            "transition_mach",
+            p.transition_mach,
+            p.transition_mach > 1.0 && p.transition_mach <= 25.0,
+            "must be within (1, 25]",
+        )?;
+        check(
+            "transition_altitude_m",
+            p.transition_altitude_m,
+            p.transition_altitude_m > 5e3,
+            "must be above 5 km",
+        )?;
+        check(
+            "transition_air_flow_kg_s",
+            p.transition_air_flow_kg_s,
+            p.transition_air_flow_kg_s >= 0.0,
+            "must not be negative",
+        )?;
+        check(
+            "flight_path_gain_1_s",
+            p.flight_path_gain_1_s,
+            p.flight_path_gain_1_s > 0.0 && p.flight_path_gain_1_s <= 10.0,
+            "must be within (0, 10] 1/s",
+        )?;
+        check(
+            "q_time_constant_s",
+            p.q_time_constant_s,
+            p.q_time_constant_s > 0.0,
+            "must be positive",
+        )?;
+        check(
+            "q_integral_gain_1_s2",
+            p.q_integral_gain_1_s2,
+            p.q_integral_gain_1_s2 >= 0.0,
+            "must not be negative",
+        )?;
+        check(
+            "max_q_flight_path_angle_rad",
+            p.max_q_flight_path_angle_rad,
+            p.max_q_flight_path_angle_rad > 0.0 && p.max_q_flight_path_angle_rad < 1.5,
+            "must be within (0, 1.5) rad",
+        )?;
+        check(
+            "q_throttle_gain",
+            p.q_throttle_gain,
+            p.q_throttle_gain >= 0.0,
+            "must not be negative",
+        )?;
+        check(
+            "pullup_flight_path_angle_rad",
+            p.pullup_flight_path_angle_rad,
+            p.pullup_flight_path_angle_rad > 0.0 && p.pullup_flight_path_angle_rad < 1.2,
+            "must be within (0, 1.2) rad",
+        )?;
+        check(
+            "max_alpha_rad",
+            p.max_alpha_rad,
+            p.max_alpha_rad > 0.0 && p.max_alpha_rad < 0.7,
+            "must be within (0, 0.7) rad",
+        )?;
+        check(
+            "max_normal_load_factor",
+            p.max_normal_load_factor,
+            p.max_normal_load_factor > 1.0,
+            "must exceed 1 g",
+        )?;
+        check(
+            "max_axial_load_factor",
+            p.max_axial_load_factor,
+            p.max_axial_load_factor > 1.0,
+            "must exceed 1 g",
+        )?;
+        check(
+            "lift_slope_area_m2_rad",
+            p.lift_slope_area_m2_rad,
+            p.lift_slope_area_m2_rad > 0.0,
+            "must be positive",
+        )?;
+        check(
+            "elevon_moment_m3_rad",
+            p.elevon_moment_m3_rad,
+            p.elevon_moment_m3_rad != 0.0,
+            "must not be zero",
+        )?;
+        check(
+            "max_elevon_rad",
+            p.max_elevon_rad,
+            p.max_elevon_rad > 0.0 && p.max_elevon_rad < 0.8,
+            "must be within (0, 0.8) rad",
+        )?;
+        check(
+            "max_control_moment_nm",
+            p.max_control_moment_nm,
+            p.max_control_moment_nm > 0.0,
+            "must be positive",
+        )?;
+        check(
+            "blend_low_dynamic_pressure_pa",
+            p.blend_low_dynamic_pressure_pa,
+            p.blend_low_dynamic_pressure_pa >= 0.0,
+            "must not be negative",
+        )?;
+        check(
+            "blend_high_dynamic_pressure_pa",
+            p.blend_high_dynamic_pressure_pa,
+            p.blend_high_dynamic_pressure_pa > p.blend_low_dynamic_pressure_pa,
+            "must exceed blend_low_dynamic_pressure_pa",
+        )?;
+        check(
+            "pitch_inertia_kg_m2",
+            p.pitch_inertia_kg_m2,
+            p.pitch_inertia_kg_m2 > 0.0,
+            "must be positive",
+        )?;
+        check(
+            "pitch_natural_frequency_rad_s",
+            p.pitch_natural_frequency_rad_s,
+            p.pitch_natural_frequency_rad_s > 0.0 && p.pitch_natural_frequency_rad_s <= 10.0,
+            "must be within (0, 10] rad/s",
+        )?;
+        check(
+            "pitch_damping_ratio",
+            p.pitch_damping_ratio,
+            p.pitch_damping_ratio > 0.0 && p.pitch_damping_ratio <= 3.0,
+            "must be within (0, 3]",
+        )?;
+        check(
+            "pitch_integral_rate_1_s",
+            p.pitch_integral_rate_1_s,
+            p.pitch_integral_rate_1_s >= 0.0,
+            "must not be negative",
+        )?;
+        check(
+            "max_integral_rad_s2",
+            p.max_integral_rad_s2,
+            p.max_integral_rad_s2 >= 0.0,
+            "must not be negative",
+        )?;
+        check(
+            "mixture_ratio",
+            p.mixture_ratio,
+            p.mixture_ratio > 0.0 && p.mixture_ratio < 20.0,
+            "must be within (0, 20)",
+        )?;
+        check(
+            "insertion_throttle",
+            p.insertion_throttle,
+            p.insertion_throttle > 0.0 && p.insertion_throttle <= 1.0,
+            "must be within (0, 1]",
+        )?;
+        Ok(())
+    }
+}
