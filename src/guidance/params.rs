@@ -19,6 +19,10 @@ pub struct GuidanceParams {
     /// Altitude of the ascent burn's cutoff, the periapsis of the transfer orbit (m).
     /// Default 100 km.
     pub burnout_altitude_m: f64,
+    /// The ascent burn aims the transfer orbit's apoapsis this far above the target apoapsis
+    /// (m), so that the insertion can start where the radius crosses the target apoapsis
+    /// even after J2 and drag have lowered the coast arc. Default 20 km.
+    pub transfer_apoapsis_bias_m: f64,
     /// Dynamic pressure held in the constant-q phase (Pa). Default 50 kPa.
     pub climb_dynamic_pressure_pa: f64,
     /// Highest dynamic pressure allowed anywhere (Pa). Default 60 kPa.
@@ -96,6 +100,7 @@ impl Default for GuidanceParams {
             target_inclination_rad: 30.4 * deg,
             launch_latitude_rad: 30.4 * deg,
             burnout_altitude_m: 100e3,
+            transfer_apoapsis_bias_m: 20e3,
             climb_dynamic_pressure_pa: 50e3,
             max_dynamic_pressure_pa: 60e3,
             rotation_speed_m_s: 120.0,

@@ -125,7 +125,8 @@ pub fn initial_phase(p: &GuidanceParams, inp: &GuidanceInputs) -> Phase {
 
 /// Horizontal speed still to gain for the target apoapsis after the current step (m/s).
 fn ascent_dv_next(g: &Guidance, c: &Context, inp: &GuidanceInputs) -> f64 {
-    let needed = conic::horizontal_speed_for_apoapsis(&c.planar, c.r_a_m).unwrap_or(0.0);
+    let r_transfer = c.r_a_m + g.params.transfer_apoapsis_bias_m;
+    let needed = conic::horizontal_speed_for_apoapsis(&c.planar, r_transfer).unwrap_or(0.0);
     let _ = g;
     (needed - c.planar.v_t_m_s) - c.dv_this_step_m_s * inp.pitch_rad.cos().max(0.0)
 }
@@ -151,6 +152,20 @@ fn insertion_dv_next(g: &Guidance, c: &Context, inp: &GuidanceInputs) -> f64 {
     gr * s + gt * co - c.dv_this_step_m_s
 }
 
+/// Time until the insertion burn should start (s): half its duration before the vehicle
+/// climbs through the target apoapsis radius, or before the apoapsis of the coast arc,
+/// whichever comes first (the radius crossing is extrapolated with the radial speed).
+fn insertion_lead_s(g: &Guidance, c: &Context) -> f64 {
+    if c.planar.v_r_m_s <= 0.0 {
+        return 0.0;
+    }
+    let (gr, gt) = velocity_to_go(g, c);
+    let a_ins = (g.params.insertion_throttle * c.full_accel_m_s2).max(1e-3);
+    let half_burn_s = 0.5 * gr.hypot(gt) / a_ins;
+    let to_radius_s = ((c.r_a_m - c.planar.r_m) / c.planar.v_r_m_s).max(0.0);
+    c.planar.time_to_apoapsis_s().min(to_radius_s) - half_burn_s
+}
+
 fn transition_due(g: &Guidance, inp: &GuidanceInputs) -> bool {
     let p = &g.params;
     let air_gone = p.transition_air_flow_kg_s > 0.0
@@ -174,12 +189,7 @@ pub fn next_phase(g: &Guidance, c: &Context, inp: &GuidanceInputs) -> Option<Pha
                 || inp.dynamic_pressure_pa < p.blend_low_dynamic_pressure_pa
         }
         Phase::RocketAscent => ascent_dv_next(g, c, inp) <= CUTOFF_DV_M_S,
-        Phase::Coast => {
-            let (gr, gt) = velocity_to_go(g, c);
-            let a_ins = (p.insertion_throttle * c.full_accel_m_s2).max(1e-3);
-            let half_burn_s = 0.5 * gr.hypot(gt) / a_ins;
-            c.planar.v_r_m_s <= 0.0 || c.planar.time_to_apoapsis_s() <= half_burn_s + c.step_s
-        }
+        Phase::Coast => insertion_lead_s(g, c) <= c.step_s,
         Phase::Insertion => insertion_dv_next(g, c, inp) <= CUTOFF_DV_M_S,
         Phase::Done => false,
     };
@@ -252,8 +262,7 @@ pub fn law(
         Phase::Coast => {
             // Turn to the insertion attitude during the last minute of the coast.
             let (gr, gt) = velocity_to_go(g, c);
-            let a_ins = (p.insertion_throttle * c.full_accel_m_s2).max(1e-3);
-            let lead_s = c.planar.time_to_apoapsis_s() - 0.5 * gr.hypot(gt) / a_ins;
+            let lead_s = insertion_lead_s(g, c);
             (
                 if lead_s < ALIGN_LEAD_S && gr.hypot(gt) > 1.0 {
                     gr.atan2(gt)
@@ -293,7 +302,7 @@ pub fn law(
 /// puts the apoapsis at the target.
 pub fn burnout_target(p: &GuidanceParams) -> BurnoutTarget {
     let r_bo = EQUATORIAL_RADIUS_M + p.burnout_altitude_m;
-    let r_a = EQUATORIAL_RADIUS_M + p.target_apoapsis_altitude_m;
+    let r_a = EQUATORIAL_RADIUS_M + p.target_apoapsis_altitude_m + p.transfer_apoapsis_bias_m;
     let v_t = (2.0 * GM_M3_S2 * r_a / (r_bo * (r_bo + r_a))).sqrt();
     BurnoutTarget {
         r_m: r_bo,
