@@ -17,7 +17,8 @@
 //! Emami-Naeini, *Feedback Control of Dynamic Systems*, §3.3: 5 % settling time ≈ 3 / (ζ ωₙ)
 //! for ζ < 1, longer here by the hold of one macro step). Anti-windup: the integral is
 //! clamped to `max_integral_rad_s2` and frozen while the moment saturates in the direction of
-//! the error (conditional integration, Åström & Hägglund, *Advanced PID Control*, §3.5).
+//! the error, while the rate is limited, and outside a 1° error zone (conditional
+//! integration, Åström & Hägglund, *Advanced PID Control*, §3.5).
 //!
 //! Blend: the elevon share w rises smoothly from 0 at `blend_low_dynamic_pressure_pa` to 1 at
 //! `blend_high_dynamic_pressure_pa`; reaction control supplies what the elevon does not, up to
@@ -43,6 +44,10 @@ pub struct AttitudeCommand {
     /// The moment asked for by the PID (N·m), before saturation.
     pub demanded_moment_nm: f64,
 }
+
+/// The integral acts only within this pitch error (rad), 1°: large steps are the proportional
+/// and rate terms' work, and integrating them would only wind the integrator up.
+pub const INTEGRATION_ZONE_RAD: f64 = std::f64::consts::PI / 180.0;
 
 /// Share of the moment given to the elevon at dynamic pressure `q_pa` (smoothstep, 0..1).
 pub fn elevon_share(p: &GuidanceParams, q_pa: f64) -> f64 {
@@ -93,7 +98,8 @@ impl PitchController {
         };
         let achieved = from_elevon + rcs;
         let saturated = (achieved - demanded).abs() > 1e-6 * demanded.abs().max(1.0);
-        if !(saturated && e * demanded > 0.0) {
+        let rate_limited = rate_d.abs() < (w_n * e / (2.0 * zeta)).abs();
+        if !(saturated && e * demanded > 0.0) && !rate_limited && e.abs() < INTEGRATION_ZONE_RAD {
             let limit = p.max_integral_rad_s2;
             self.integral_rad_s2 = (self.integral_rad_s2
                 + w_n * w_n * p.pitch_integral_rate_1_s * e * step_s)

@@ -76,11 +76,11 @@ pub struct GuidanceParams {
     pub blend_high_dynamic_pressure_pa: f64,
     /// Pitch moment of inertia the controller assumes (kg·m²). Default 8e7 (vehicle_dynamics).
     pub pitch_inertia_kg_m2: f64,
-    /// Natural frequency of the pitch loop (rad/s). Default 1.0.
+    /// Natural frequency of the pitch loop (rad/s). Default 1.5.
     pub pitch_natural_frequency_rad_s: f64,
     /// Damping ratio of the pitch loop. Default 0.9.
     pub pitch_damping_ratio: f64,
-    /// Integral gain of the pitch loop, in units of the natural frequency (1/s). Default 0.2.
+    /// Integral gain of the pitch loop, in units of the natural frequency (1/s). Default 0.3.
     pub pitch_integral_rate_1_s: f64,
     /// Largest angular acceleration the integrator may hold (rad/s²), the anti-windup clamp.
     /// Default 0.05.
@@ -125,9 +125,9 @@ impl Default for GuidanceParams {
             blend_low_dynamic_pressure_pa: 500.0,
             blend_high_dynamic_pressure_pa: 5e3,
             pitch_inertia_kg_m2: 8e7,
-            pitch_natural_frequency_rad_s: 1.0,
+            pitch_natural_frequency_rad_s: 1.5,
             pitch_damping_ratio: 0.9,
-            pitch_integral_rate_1_s: 0.2,
+            pitch_integral_rate_1_s: 0.3,
             max_integral_rad_s2: 0.05,
             mixture_ratio: 6.0,
             insertion_throttle: 0.1,
