@@ -62,8 +62,6 @@ pub struct GuidanceInputs {
     pub pitch_rad: f64,
     /// Inertial pitch rate (rad/s).
     pub pitch_rate_rad_s: f64,
-    /// Angle of attack (rad).
-    pub alpha_rad: f64,
     /// Mach number.
     pub mach: f64,
     /// Dynamic pressure (Pa).
@@ -72,10 +70,6 @@ pub struct GuidanceInputs {
     pub ambient_temperature_k: f64,
     /// Vehicle mass (kg).
     pub mass_kg: f64,
-    /// Osculating apoapsis altitude (m).
-    pub apoapsis_altitude_m: f64,
-    /// Osculating periapsis altitude (m).
-    pub periapsis_altitude_m: f64,
     /// ECI position x (m).
     pub position_eci_x_m: f64,
     /// ECI position y (m).
@@ -107,13 +101,10 @@ impl GuidanceInputs {
             ("flight_path_angle_rad", self.flight_path_angle_rad),
             ("pitch_rad", self.pitch_rad),
             ("pitch_rate_rad_s", self.pitch_rate_rad_s),
-            ("alpha_rad", self.alpha_rad),
             ("mach", self.mach),
             ("dynamic_pressure_pa", self.dynamic_pressure_pa),
             ("ambient_temperature_k", self.ambient_temperature_k),
             ("mass_kg", self.mass_kg),
-            ("apoapsis_altitude_m", self.apoapsis_altitude_m),
-            ("periapsis_altitude_m", self.periapsis_altitude_m),
             ("position_eci_x_m", self.position_eci_x_m),
             ("position_eci_y_m", self.position_eci_y_m),
             ("position_eci_z_m", self.position_eci_z_m),

@@ -66,7 +66,7 @@ impl Guidance {
             phase: Phase::TakeoffRoll,
             outputs: GuidanceOutputs {
                 throttle: 1.0,
-                mixture_ratio: params.mixture_ratio,
+                mixture_ratio: params.design_mixture_ratio,
                 elevon_rad: 0.0,
                 control_moment_nm: 0.0,
                 pitch_command_rad: 0.0,
@@ -123,7 +123,7 @@ impl Guidance {
         );
         self.outputs = GuidanceOutputs {
             throttle: throttle.clamp(0.0, 1.0),
-            mixture_ratio: self.params.mixture_ratio,
+            mixture_ratio: self.params.design_mixture_ratio,
             elevon_rad: cmd.elevon_rad,
             control_moment_nm: cmd.control_moment_nm,
             pitch_command_rad: pitch_cmd,

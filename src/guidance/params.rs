@@ -85,8 +85,8 @@ pub struct GuidanceParams {
     /// Largest angular acceleration the integrator may hold (rad/s²), the anti-windup clamp.
     /// Default 0.05.
     pub max_integral_rad_s2: f64,
-    /// Rocket mixture ratio commanded (O/F). Default 6.
-    pub mixture_ratio: f64,
+    /// Rocket mixture ratio commanded (O/F), the `mixture_ratio` output. Default 6.
+    pub design_mixture_ratio: f64,
     /// Throttle of the orbit insertion burn (0–1]. Default 0.1.
     pub insertion_throttle: f64,
 }
@@ -129,7 +129,7 @@ impl Default for GuidanceParams {
             pitch_damping_ratio: 0.9,
             pitch_integral_rate_1_s: 0.3,
             max_integral_rad_s2: 0.05,
-            mixture_ratio: 6.0,
+            design_mixture_ratio: 6.0,
             insertion_throttle: 0.1,
         }
     }
@@ -391,9 +391,9 @@ impl GuidanceParams {
             "must not be negative",
         )?;
         check(
-            "mixture_ratio",
-            p.mixture_ratio,
-            p.mixture_ratio > 0.0 && p.mixture_ratio < 20.0,
+            "design_mixture_ratio",
+            p.design_mixture_ratio,
+            p.design_mixture_ratio > 0.0 && p.design_mixture_ratio < 20.0,
             "must be within (0, 20)",
         )?;
         check(

@@ -1,0 +1,31 @@
+//! The committed modelDescription.xml must agree with the code's variable table, value
+//! references, causality, variability, types, units, starts and GUID; the parameter starts
+//! must be the core's defaults. Writes the documentation page that packaging puts into the FMU.
+
+use arcc::fmi2::{description, Model, Values};
+use arcc::guidance::GuidanceParams;
+use guidance::GuidanceFmu as M;
+
+const ID: &str = "guidance";
+
+#[test]
+fn model_description_matches_code() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    arcc::fmi2::description::check_committed::<M>(&root, ID);
+}
+
+#[test]
+fn parameter_starts_are_the_core_defaults() {
+    let values = Values::from_table(M::variables());
+    assert_eq!(guidance::params(&values), GuidanceParams::default());
+}
+
+#[test]
+fn documentation_page_is_written() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    let path = arcc::packaging::doc_path(&root, ID);
+    std::fs::create_dir_all(path.parent().unwrap()).unwrap();
+    let html = description::documentation_html::<M>();
+    assert!(html.contains("pitch_command_rad"));
+    std::fs::write(&path, html).unwrap();
+}
