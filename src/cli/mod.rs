@@ -4,6 +4,7 @@
 use clap::{Parser, Subcommand};
 
 mod atmosphere;
+mod guidance;
 mod package;
 
 /// arcc-cosim: ARCC spaceplane ascent as FMI 2.0 co-simulation units.
@@ -22,6 +23,8 @@ pub enum Command {
     Package(package::Args),
     /// The U.S. Standard Atmosphere 1976 at one geometric altitude.
     Atmosphere(atmosphere::Args),
+    /// Run the guidance core over scripted navigation inputs from a CSV file.
+    Guidance(guidance::Args),
 }
 
 /// Runs one parsed command line.
@@ -29,5 +32,6 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
         Command::Package(a) => package::run(a),
         Command::Atmosphere(a) => atmosphere::run(a),
+        Command::Guidance(a) => guidance::run(a),
     }
 }

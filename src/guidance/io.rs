@@ -93,6 +93,37 @@ pub struct GuidanceInputs {
 }
 
 impl GuidanceInputs {
+    /// Sets the input called `name` (the FMU input name; booleans are nonzero = true).
+    pub fn set_by_name(&mut self, name: &str, value: f64) -> Result<(), GuidanceError> {
+        let slot = match name {
+            "altitude_m" => &mut self.altitude_m,
+            "speed_m_s" => &mut self.speed_m_s,
+            "flight_path_angle_rad" => &mut self.flight_path_angle_rad,
+            "pitch_rad" => &mut self.pitch_rad,
+            "pitch_rate_rad_s" => &mut self.pitch_rate_rad_s,
+            "mach" => &mut self.mach,
+            "dynamic_pressure_pa" => &mut self.dynamic_pressure_pa,
+            "ambient_temperature_k" => &mut self.ambient_temperature_k,
+            "mass_kg" => &mut self.mass_kg,
+            "position_eci_x_m" => &mut self.position_eci_x_m,
+            "position_eci_y_m" => &mut self.position_eci_y_m,
+            "position_eci_z_m" => &mut self.position_eci_z_m,
+            "velocity_eci_x_m_s" => &mut self.velocity_eci_x_m_s,
+            "velocity_eci_y_m_s" => &mut self.velocity_eci_y_m_s,
+            "velocity_eci_z_m_s" => &mut self.velocity_eci_z_m_s,
+            "specific_impulse_s" => &mut self.specific_impulse_s,
+            "thrust_axial_n" => &mut self.thrust_axial_n,
+            "air_flow_kg_s" => &mut self.air_flow_kg_s,
+            "on_ground" => {
+                self.on_ground = value != 0.0;
+                return Ok(());
+            }
+            _ => return Err(GuidanceError::UnknownInput(name.to_string())),
+        };
+        *slot = value;
+        Ok(())
+    }
+
     /// Rejects NaN or infinite inputs, naming the first one.
     pub fn validate(&self) -> Result<(), GuidanceError> {
         let fields = [

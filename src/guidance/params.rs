@@ -148,6 +148,9 @@ pub enum GuidanceError {
         /// Why it is rejected.
         reason: &'static str,
     },
+    /// No guidance input has this name.
+    #[error("`{0}` is not a guidance input")]
+    UnknownInput(String),
     /// An input is NaN or infinite.
     #[error("input `{name}` = {value} is not finite")]
     Input {

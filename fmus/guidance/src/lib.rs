@@ -106,7 +106,9 @@ impl Model for GuidanceFmu {
 
     fn initialize(&mut self, values: &Values, _start_time_s: f64) -> Result<(), ModelError> {
         let g = Guidance::new(params(values)).map_err(|e| ModelError::Error(e.to_string()))?;
-        inputs(values).validate().map_err(|e| ModelError::Error(e.to_string()))?;
+        inputs(values)
+            .validate()
+            .map_err(|e| ModelError::Error(e.to_string()))?;
         self.guidance = Some(g);
         Ok(())
     }
@@ -125,7 +127,10 @@ impl Model for GuidanceFmu {
 
     fn do_step(&mut self, values: &Values, time_s: f64, step_s: f64) -> Result<(), ModelError> {
         let u = inputs(values);
-        self.guidance()?.step(&u, time_s, step_s).map(|_| ()).map_err(|e| ModelError::Error(e.to_string()))
+        self.guidance()?
+            .step(&u, time_s, step_s)
+            .map(|_| ())
+            .map_err(|e| ModelError::Error(e.to_string()))
     }
 }
 
