@@ -39,23 +39,67 @@ fn bench(c: &mut Criterion) {
     g.step(&inp, 0.0, 0.1).unwrap();
     assert_eq!(g.phase, Phase::RocketAscent);
     c.bench_function("guidance step (rocket ascent, steering re-solved)", |b| {
-        b.iter_batched(|| g.clone(), |mut g| black_box(g.step(black_box(&inp), 0.1, 0.1).unwrap()), BatchSize::SmallInput)
+        b.iter_batched(
+            || g.clone(),
+            |mut g| black_box(g.step(black_box(&inp), 0.1, 0.1).unwrap()),
+            BatchSize::SmallInput,
+        )
     });
 
-    let q_inp = GuidanceInputs { altitude_m: 15e3, speed_m_s: 700.0, flight_path_angle_rad: 0.3, mach: 2.4, dynamic_pressure_pa: 50e3, ambient_temperature_k: 216.65, ..inp };
+    let q_inp = GuidanceInputs {
+        altitude_m: 15e3,
+        speed_m_s: 700.0,
+        flight_path_angle_rad: 0.3,
+        mach: 2.4,
+        dynamic_pressure_pa: 50e3,
+        ambient_temperature_k: 216.65,
+        ..inp
+    };
     let mut gq = Guidance::new(GuidanceParams::default()).unwrap();
     gq.step(&q_inp, 0.0, 0.1).unwrap();
     assert_eq!(gq.phase, Phase::ConstantQ);
     c.bench_function("guidance step (constant q)", |b| {
-        b.iter_batched(|| gq.clone(), |mut g| black_box(g.step(black_box(&q_inp), 0.1, 0.1).unwrap()), BatchSize::SmallInput)
+        b.iter_batched(
+            || gq.clone(),
+            |mut g| black_box(g.step(black_box(&q_inp), 0.1, 0.1).unwrap()),
+            BatchSize::SmallInput,
+        )
     });
 
-    let state = PlanarState { r_m: 6_378_137.0 + 40e3, v_r_m_s: 520.0, v_t_m_s: 2330.0 };
+    let state = PlanarState {
+        r_m: 6_378_137.0 + 40e3,
+        v_r_m_s: 520.0,
+        v_t_m_s: 2330.0,
+    };
     let target = burnout_target(&GuidanceParams::default());
-    let thrust = ThrustProfile { a0_m_s2: 5.15e6 / 180e3, exhaust_speed_m_s: 440.0 * 9.80665, a_max_m_s2: 4.0 * 9.80665 };
+    let thrust = ThrustProfile {
+        a0_m_s2: 5.15e6 / 180e3,
+        exhaust_speed_m_s: 440.0 * 9.80665,
+        a_max_m_s2: 4.0 * 9.80665,
+    };
     let converged = steering::solve(&state, &target, &thrust, 200.0, 20);
-    c.bench_function("steering: one Newton iteration", |b| b.iter(|| black_box(steering::solve(black_box(&state), &target, &thrust, converged.t_go_s + 1.0, 1))));
-    c.bench_function("steering: full solution from a cold guess", |b| b.iter(|| black_box(steering::solve(black_box(&state), &target, &thrust, 200.0, 20))));
+    c.bench_function("steering: one Newton iteration", |b| {
+        b.iter(|| {
+            black_box(steering::solve(
+                black_box(&state),
+                &target,
+                &thrust,
+                converged.t_go_s + 1.0,
+                1,
+            ))
+        })
+    });
+    c.bench_function("steering: full solution from a cold guess", |b| {
+        b.iter(|| {
+            black_box(steering::solve(
+                black_box(&state),
+                &target,
+                &thrust,
+                200.0,
+                20,
+            ))
+        })
+    });
 }
 
 criterion_group!(benches, bench);

@@ -99,7 +99,8 @@ impl PitchController {
         let achieved = from_elevon + rcs;
         let saturated = (achieved - demanded).abs() > 1e-6 * demanded.abs().max(1.0);
         let rate_limited = rate_d.abs() < (w_n * e / (2.0 * zeta)).abs();
-        if !(saturated && e * demanded > 0.0) && !rate_limited && e.abs() < INTEGRATION_ZONE_RAD {
+        let pushing_limit = saturated && e * demanded > 0.0;
+        if !pushing_limit && !rate_limited && e.abs() < INTEGRATION_ZONE_RAD {
             let limit = p.max_integral_rad_s2;
             self.integral_rad_s2 = (self.integral_rad_s2
                 + w_n * w_n * p.pitch_integral_rate_1_s * e * step_s)

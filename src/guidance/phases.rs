@@ -67,7 +67,7 @@ impl Context {
             inp.velocity_eci_z_m_s,
         );
         let mut planar = PlanarState::from_eci(&r, &v);
-        if !(planar.r_m > 1e6) {
+        if planar.r_m.is_nan() || planar.r_m <= 1e6 {
             // No usable ECI state (for example all zeros): fall back on the altitude.
             planar = PlanarState {
                 r_m: EQUATORIAL_RADIUS_M + inp.altitude_m,
