@@ -91,3 +91,20 @@ def test_simulation_matches_rust_core(tmp_path: pathlib.Path):
         # fmpy's interpolation a nanosecond off the grid (relative 1e-8 of a step) differ.
         np.testing.assert_allclose(result[name][1:], rust[name][:n], rtol=1e-6, atol=1e-9, err_msg=name)
     np.testing.assert_array_equal(result["mission_complete"][1:], rust["mission_complete"][:n])
+
+
+def test_impossible_target_is_an_initialization_error():
+    # Periapsis above apoapsis: fmi2ExitInitializationMode returns fmi2Error, which fmpy
+    # raises; the FMU logs the parameter's name.
+    messages = []
+    with pytest.raises(Exception, match="fmi2Error|failed"):
+        fmpy.simulate_fmu(
+            str(fmu_path("guidance")),
+            stop_time=1.0,
+            step_size=STEP_S,
+            start_values={"target_periapsis_altitude_m": 500e3},
+            logger=lambda *args: messages.append(args[-1]),
+            debug_logging=True,
+        )
+    text = " ".join(m.decode() if isinstance(m, bytes) else str(m) for m in messages)
+    assert "target_periapsis_altitude_m" in text, text

@@ -29,3 +29,22 @@ fn documentation_page_is_written() {
     assert!(html.contains("pitch_command_rad"));
     std::fs::write(&path, html).unwrap();
 }
+
+#[test]
+fn impossible_target_fails_initialization_naming_the_parameter() {
+    use arcc::fmi2::ModelError;
+    let mut values = Values::from_table(M::variables());
+    values.set_real(guidance::Vr::target_periapsis_altitude_m, 500e3);
+    let err = M::new().initialize(&values, 0.0).err().expect("must fail");
+    assert!(
+        matches!(&err, ModelError::Error(m) if m.contains("target_periapsis_altitude_m")),
+        "{err:?}"
+    );
+    let mut values = Values::from_table(M::variables());
+    values.set_real(guidance::Vr::target_inclination_rad, 0.2);
+    let err = M::new().initialize(&values, 0.0).err().expect("must fail");
+    assert!(
+        matches!(&err, ModelError::Error(m) if m.contains("target_inclination_rad")),
+        "{err:?}"
+    );
+}
