@@ -14,6 +14,7 @@ pub mod laws;
 pub mod params;
 pub mod phases;
 pub mod steering;
+pub mod validate;
 
 pub use io::{GuidanceInputs, GuidanceOutputs, Phase};
 pub use params::{GuidanceError, GuidanceParams};
