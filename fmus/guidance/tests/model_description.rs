@@ -35,14 +35,18 @@ fn impossible_target_fails_initialization_naming_the_parameter() {
     use arcc::fmi2::ModelError;
     let mut values = Values::from_table(M::variables());
     values.set_real(guidance::Vr::target_periapsis_altitude_m, 500e3);
-    let err = M::new().initialize(&values, 0.0).err().expect("must fail");
+    let Err(err) = M::new().initialize(&values, 0.0) else {
+        panic!("must fail")
+    };
     assert!(
         matches!(&err, ModelError::Error(m) if m.contains("target_periapsis_altitude_m")),
         "{err:?}"
     );
     let mut values = Values::from_table(M::variables());
     values.set_real(guidance::Vr::target_inclination_rad, 0.2);
-    let err = M::new().initialize(&values, 0.0).err().expect("must fail");
+    let Err(err) = M::new().initialize(&values, 0.0) else {
+        panic!("must fail")
+    };
     assert!(
         matches!(&err, ModelError::Error(m) if m.contains("target_inclination_rad")),
         "{err:?}"
