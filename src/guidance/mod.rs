@@ -112,7 +112,7 @@ impl Guidance {
         while let Some(next) = phases::next_phase(self, &ctx, inp) {
             self.enter(next, time_s);
         }
-        let (pitch_cmd, throttle) = phases::law(self, &ctx, inp, time_s, step_s);
+        let (pitch_cmd, throttle) = phases::law(self, &ctx, inp, step_s);
         let pitch_dot = inp.pitch_rate_rad_s - ctx.planar.v_t_m_s / ctx.planar.r_m;
         let cmd = self.pitch_loop.update(
             &self.params,

@@ -127,7 +127,6 @@ pub fn initial_phase(p: &GuidanceParams, inp: &GuidanceInputs) -> Phase {
 fn ascent_dv_next(g: &Guidance, c: &Context, inp: &GuidanceInputs) -> f64 {
     let r_transfer = c.r_a_m + g.params.transfer_apoapsis_bias_m;
     let needed = conic::horizontal_speed_for_apoapsis(&c.planar, r_transfer).unwrap_or(0.0);
-    let _ = g;
     (needed - c.planar.v_t_m_s) - c.dv_this_step_m_s * inp.pitch_rad.cos().max(0.0)
 }
 
@@ -145,9 +144,8 @@ fn velocity_to_go(g: &Guidance, c: &Context) -> (f64, f64) {
 }
 
 /// The velocity to go along the thrust direction after the current step (m/s).
-fn insertion_dv_next(g: &Guidance, c: &Context, inp: &GuidanceInputs) -> f64 {
+fn insertion_dv_next(g: &Guidance, c: &Context) -> f64 {
     let (gr, gt) = velocity_to_go(g, c);
-    let _ = inp;
     let (s, co) = g.outputs.pitch_command_rad.sin_cos();
     gr * s + gt * co - c.dv_this_step_m_s
 }
@@ -190,7 +188,7 @@ pub fn next_phase(g: &Guidance, c: &Context, inp: &GuidanceInputs) -> Option<Pha
         }
         Phase::RocketAscent => ascent_dv_next(g, c, inp) <= CUTOFF_DV_M_S,
         Phase::Coast => insertion_lead_s(g, c) <= c.step_s,
-        Phase::Insertion => insertion_dv_next(g, c, inp) <= CUTOFF_DV_M_S,
+        Phase::Insertion => insertion_dv_next(g, c) <= CUTOFF_DV_M_S,
         Phase::Done => false,
     };
     let order = [
@@ -208,13 +206,7 @@ pub fn next_phase(g: &Guidance, c: &Context, inp: &GuidanceInputs) -> Option<Pha
 }
 
 /// The pitch command (rad) and throttle of the current phase.
-pub fn law(
-    g: &mut Guidance,
-    c: &Context,
-    inp: &GuidanceInputs,
-    _time_s: f64,
-    step_s: f64,
-) -> (f64, f64) {
+pub fn law(g: &mut Guidance, c: &Context, inp: &GuidanceInputs, step_s: f64) -> (f64, f64) {
     let p = g.params;
     let base = laws::load_limited_throttle(&p, g.full_thrust_n, c.air.mass_kg);
     let q_max = laws::q_limited_factor(&p, c.air.q_pa, p.max_dynamic_pressure_pa);
@@ -284,7 +276,7 @@ pub fn law(
                 g.outputs.pitch_command_rad
             };
             let full = p.insertion_throttle * c.full_accel_m_s2 * step_s;
-            let left = insertion_dv_next(g, c, inp);
+            let left = insertion_dv_next(g, c);
             let aligned = (pitch - inp.pitch_rad).abs() < ALIGN_TOLERANCE_RAD;
             let throttle = if !aligned {
                 0.0
