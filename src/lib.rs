@@ -13,6 +13,7 @@ pub mod atmosphere;
 pub mod cli;
 pub mod dynamics;
 pub mod fmi2;
+pub mod guidance;
 pub mod packaging;
 pub mod plot;
 pub mod thermo;

@@ -6,6 +6,7 @@ use clap::{Parser, Subcommand};
 mod aero;
 mod atmosphere;
 mod equilibrium;
+mod guidance;
 mod package;
 mod rocket;
 mod thermo_json;
@@ -32,6 +33,8 @@ pub enum Command {
     Rocket(rocket::Args),
     /// Chemical equilibrium of an H/O/N/Ar mixture at (T,p), (h,p) or (s,p).
     Equilibrium(equilibrium::Args),
+    /// Run the guidance core over scripted navigation inputs from a CSV file.
+    Guidance(guidance::Args),
 }
 
 /// Runs one parsed command line.
@@ -42,5 +45,6 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Atmosphere(a) => atmosphere::run(a),
         Command::Rocket(a) => rocket::run(a),
         Command::Equilibrium(a) => equilibrium::run(a),
+        Command::Guidance(a) => guidance::run(a),
     }
 }
