@@ -12,6 +12,7 @@ pub mod aero;
 pub mod atmosphere;
 pub mod cli;
 pub mod dynamics;
+pub mod engine;
 pub mod fmi2;
 pub mod guidance;
 pub mod packaging;

@@ -1,0 +1,259 @@
+//! The ARCC engine's pure-rocket mode: `strut_count` LO2/LH2 rocket engines with shifting-
+//! equilibrium nozzles (c* and vacuum Cf from [`crate::thermo::rocket_performance`]).
+//!
+//! At construction the performance is tabulated over O/F 3–8 at the maximum chamber pressure;
+//! a step interpolates it linearly in O/F. Holding c* and Cf fixed over the throttle range
+//! neglects their chamber-pressure dependence (dissociation), under 1 % between 10 and 100 bar
+//! for LO2/LH2 (CEA; checked by a test here against a full evaluation at 30 bar).
+//!
+//! Throttle sets the chamber pressure, pc = max(τ pc_max, pc_min) for τ > 0; the flow is
+//! ṁ = pc A*/c*, the thrust F = Cf,vac pc A* − p∞ Ae (Sutton & Biblarz, *Rocket Propulsion
+//! Elements*, 9th ed., eq. 3-30 and 3-32), floored at zero.
+
+use crate::thermo::{rocket_performance, RocketInput, ThermoError};
+use serde::{Deserialize, Serialize};
+
+/// Standard gravity for specific impulse (m/s²).
+const G0_M_S2: f64 = 9.806_65;
+/// The O/F grid of the performance table.
+const OF_MIN: f64 = 3.0;
+const OF_MAX: f64 = 8.0;
+const OF_STEP: f64 = 0.25;
+
+/// Parameters of the rocket engines.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct RocketEngineParams {
+    /// Number of struts, one rocket engine each. Default 8.
+    pub strut_count: i32,
+    /// Throat area of one rocket engine (m²). Default 0.035: 8 engines give 5.6 MN in vacuum
+    /// at 100 bar.
+    pub rocket_throat_area_m2: f64,
+    /// Chamber pressure at full throttle (Pa). Default 100 bar.
+    pub chamber_pressure_max_pa: f64,
+    /// Lowest chamber pressure when running (Pa). Default 10 bar (deep throttling).
+    pub chamber_pressure_min_pa: f64,
+    /// Nozzle area ratio Ae/A*. Default 20 (kept moderate so that the sea-level exit pressure
+    /// stays above about 0.4 p∞, the Summerfield separation limit).
+    pub rocket_expansion_ratio: f64,
+    /// Distance of the thrust line below the centre of gravity (m), giving a nose-up moment
+    /// for positive thrust. Default 0.
+    pub thrust_offset_m: f64,
+}
+
+impl Default for RocketEngineParams {
+    fn default() -> Self {
+        Self {
+            strut_count: 8,
+            rocket_throat_area_m2: 0.035,
+            chamber_pressure_max_pa: 100.0e5,
+            chamber_pressure_min_pa: 10.0e5,
+            rocket_expansion_ratio: 20.0,
+            thrust_offset_m: 0.0,
+        }
+    }
+}
+
+/// What can go wrong.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum RocketEngineError {
+    /// A parameter or input outside its range.
+    #[error("`{name}` = {value} is invalid: {reason}")]
+    Invalid {
+        /// The variable.
+        name: &'static str,
+        /// Its value.
+        value: f64,
+        /// Why.
+        reason: &'static str,
+    },
+    /// The thermochemistry failed while tabulating.
+    #[error("rocket performance at O/F {mixture_ratio}: {source}")]
+    Thermo {
+        /// The O/F being evaluated.
+        mixture_ratio: f64,
+        /// The cause.
+        source: ThermoError,
+    },
+}
+
+/// One row of the performance table.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+struct Row {
+    cstar_m_s: f64,
+    cf_vac: f64,
+    exit_pressure_ratio: f64,
+    exit_mach: f64,
+}
+
+/// The engines with their tabulated performance.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct RocketEngine {
+    /// Parameters.
+    pub params: RocketEngineParams,
+    table: Vec<Row>,
+}
+
+/// The engine's outputs for one operating point.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
+pub struct RocketEngineOutputs {
+    /// Thrust along body x (N).
+    pub thrust_axial_n: f64,
+    /// Thrust along body z (N): zero, the nozzles fire along x.
+    pub thrust_normal_n: f64,
+    /// Thrust pitching moment about the c.g. (N·m).
+    pub thrust_moment_nm: f64,
+    /// Total propellant flow (kg/s).
+    pub propellant_flow_kg_s: f64,
+    /// Oxygen flow (kg/s).
+    pub lox_flow_kg_s: f64,
+    /// Hydrogen flow (kg/s).
+    pub lh2_flow_kg_s: f64,
+    /// Specific impulse at the ambient pressure (s); 0 when off.
+    pub specific_impulse_s: f64,
+    /// Chamber pressure (Pa); 0 when off.
+    pub chamber_pressure_pa: f64,
+    /// Nozzle exit pressure over the ambient pressure (capped at 1e6 in vacuum); 0 when off.
+    pub nozzle_exit_pressure_ratio: f64,
+    /// Nozzle exit Mach number; 0 when off.
+    pub nozzle_exit_mach: f64,
+}
+
+fn invalid(
+    name: &'static str,
+    value: f64,
+    ok: bool,
+    reason: &'static str,
+) -> Result<(), RocketEngineError> {
+    if ok && value.is_finite() {
+        Ok(())
+    } else {
+        Err(RocketEngineError::Invalid {
+            name,
+            value,
+            reason,
+        })
+    }
+}
+
+impl RocketEngine {
+    /// Checks the parameters and tabulates the performance (about 20 equilibrium expansions).
+    pub fn new(params: RocketEngineParams) -> Result<Self, RocketEngineError> {
+        let p = &params;
+        invalid(
+            "strut_count",
+            f64::from(p.strut_count),
+            p.strut_count >= 1,
+            "must be at least 1",
+        )?;
+        invalid(
+            "rocket_throat_area_m2",
+            p.rocket_throat_area_m2,
+            p.rocket_throat_area_m2 > 0.0,
+            "must be positive",
+        )?;
+        invalid(
+            "chamber_pressure_max_pa",
+            p.chamber_pressure_max_pa,
+            p.chamber_pressure_max_pa > 1e5,
+            "must exceed 1 bar",
+        )?;
+        invalid(
+            "chamber_pressure_min_pa",
+            p.chamber_pressure_min_pa,
+            p.chamber_pressure_min_pa > 0.0
+                && p.chamber_pressure_min_pa <= p.chamber_pressure_max_pa,
+            "must be positive and at most chamber_pressure_max_pa",
+        )?;
+        invalid(
+            "rocket_expansion_ratio",
+            p.rocket_expansion_ratio,
+            p.rocket_expansion_ratio > 1.0,
+            "must exceed 1",
+        )?;
+        invalid("thrust_offset_m", p.thrust_offset_m, true, "must be finite")?;
+        let n = ((OF_MAX - OF_MIN) / OF_STEP).round() as usize + 1;
+        let mut table = Vec::with_capacity(n);
+        for i in 0..n {
+            let of = OF_MIN + i as f64 * OF_STEP;
+            let input =
+                RocketInput::lox_lh2(p.chamber_pressure_max_pa, of, p.rocket_expansion_ratio);
+            let perf = rocket_performance(&input).map_err(|source| RocketEngineError::Thermo {
+                mixture_ratio: of,
+                source,
+            })?;
+            let s = &perf.shifting;
+            table.push(Row {
+                cstar_m_s: s.cstar_m_s,
+                cf_vac: s.cf_vac,
+                exit_pressure_ratio: s.exit.state.pressure_pa / p.chamber_pressure_max_pa,
+                exit_mach: s.exit.mach,
+            });
+        }
+        Ok(Self { params, table })
+    }
+
+    fn row(&self, of: f64) -> Row {
+        let x = ((of - OF_MIN) / OF_STEP).clamp(0.0, (self.table.len() - 1) as f64);
+        let i = (x.floor() as usize).min(self.table.len() - 2);
+        let w = x - i as f64;
+        let (a, b) = (self.table[i], self.table[i + 1]);
+        let lerp = |u: f64, v: f64| u + w * (v - u);
+        Row {
+            cstar_m_s: lerp(a.cstar_m_s, b.cstar_m_s),
+            cf_vac: lerp(a.cf_vac, b.cf_vac),
+            exit_pressure_ratio: lerp(a.exit_pressure_ratio, b.exit_pressure_ratio),
+            exit_mach: lerp(a.exit_mach, b.exit_mach),
+        }
+    }
+
+    /// The engines at throttle `throttle` (0–1), mixture ratio `mixture_ratio` (3–8) and
+    /// ambient pressure `ambient_pressure_pa`.
+    pub fn evaluate(
+        &self,
+        throttle: f64,
+        mixture_ratio: f64,
+        ambient_pressure_pa: f64,
+    ) -> Result<RocketEngineOutputs, RocketEngineError> {
+        invalid(
+            "throttle",
+            throttle,
+            (0.0..=1.0).contains(&throttle),
+            "must be within 0..1",
+        )?;
+        invalid(
+            "mixture_ratio",
+            mixture_ratio,
+            (OF_MIN..=OF_MAX).contains(&mixture_ratio),
+            "must be within 3..8",
+        )?;
+        invalid(
+            "ambient_pressure_pa",
+            ambient_pressure_pa,
+            ambient_pressure_pa >= 0.0,
+            "must not be negative",
+        )?;
+        if throttle <= 0.0 {
+            return Ok(RocketEngineOutputs::default());
+        }
+        let p = &self.params;
+        let pc = (throttle * p.chamber_pressure_max_pa).max(p.chamber_pressure_min_pa);
+        let throat = p.rocket_throat_area_m2 * f64::from(p.strut_count);
+        let exit = throat * p.rocket_expansion_ratio;
+        let r = self.row(mixture_ratio);
+        let mdot = pc * throat / r.cstar_m_s;
+        let thrust = (r.cf_vac * pc * throat - ambient_pressure_pa * exit).max(0.0);
+        let pe = r.exit_pressure_ratio * pc;
+        Ok(RocketEngineOutputs {
+            thrust_axial_n: thrust,
+            thrust_normal_n: 0.0,
+            thrust_moment_nm: thrust * p.thrust_offset_m,
+            propellant_flow_kg_s: mdot,
+            lox_flow_kg_s: mdot * mixture_ratio / (1.0 + mixture_ratio),
+            lh2_flow_kg_s: mdot / (1.0 + mixture_ratio),
+            specific_impulse_s: thrust / (mdot * G0_M_S2),
+            chamber_pressure_pa: pc,
+            nozzle_exit_pressure_ratio: (pe / ambient_pressure_pa.max(pe * 1e-6)).min(1e6),
+            nozzle_exit_mach: r.exit_mach,
+        })
+    }
+}

@@ -1,0 +1,98 @@
+//! The pure-rocket engine against NASA CEA (LO2/LH2, 100 bar, the values of issue 3) and
+//! against the full equilibrium evaluation it tabulates.
+
+use arcc::engine::{RocketEngine, RocketEngineError, RocketEngineParams};
+use arcc::thermo::{rocket_performance, RocketInput};
+
+fn engine(eps: f64) -> RocketEngine {
+    RocketEngine::new(RocketEngineParams {
+        rocket_expansion_ratio: eps,
+        ..Default::default()
+    })
+    .unwrap()
+}
+
+/// CEA: O/F 6, ε 50, shifting, vacuum Isp 456.5 s and c* 2311.0 m/s at 100 bar.
+#[test]
+fn val_full_throttle_vacuum_matches_cea() {
+    let e = engine(50.0);
+    let o = e.evaluate(1.0, 6.0, 0.0).unwrap();
+    // 1 s: the tolerance issue 3 gives for Isp against CEA.
+    assert!(
+        (o.specific_impulse_s - 456.5).abs() < 1.0,
+        "{}",
+        o.specific_impulse_s
+    );
+    let throat = 8.0 * 0.035;
+    let cstar = o.chamber_pressure_pa * throat / o.propellant_flow_kg_s;
+    // 0.5 %: issue 3's c* tolerance.
+    assert!((cstar / 2311.0 - 1.0).abs() < 5e-3, "{cstar}");
+    assert!((o.lox_flow_kg_s / o.lh2_flow_kg_s - 6.0).abs() < 1e-12);
+}
+
+/// Holding c* and Cf from 100 bar is within 1 % of a full evaluation at 30 bar, O/F 5.5
+/// (between table nodes), sea level.
+#[test]
+fn regress_throttled_point_within_one_percent_of_full_evaluation() {
+    let e = engine(20.0);
+    let o = e.evaluate(0.3, 5.5, 101_325.0).unwrap();
+    let mut input = RocketInput::lox_lh2(30e5, 5.5, 20.0);
+    input.throat_area_m2 = Some(8.0 * 0.035);
+    let full = rocket_performance(&input).unwrap();
+    let mdot = full.shifting.mass_flow_kg_s.unwrap();
+    let thrust = full.shifting.cf_ambient * 30e5 * 8.0 * 0.035;
+    assert!(
+        (o.propellant_flow_kg_s / mdot - 1.0).abs() < 0.01,
+        "{} vs {mdot}",
+        o.propellant_flow_kg_s
+    );
+    assert!(
+        (o.thrust_axial_n / thrust - 1.0).abs() < 0.01,
+        "{} vs {thrust}",
+        o.thrust_axial_n
+    );
+}
+
+/// Sea-level thrust is the vacuum thrust less p∞ Ae (Sutton eq. 3-30).
+#[test]
+fn val_ambient_pressure_term() {
+    let e = engine(20.0);
+    let vac = e.evaluate(1.0, 6.0, 0.0).unwrap();
+    let sl = e.evaluate(1.0, 6.0, 101_325.0).unwrap();
+    let ae = 8.0 * 0.035 * 20.0;
+    assert!(
+        ((vac.thrust_axial_n - sl.thrust_axial_n) - 101_325.0 * ae).abs()
+            < 1e-6 * vac.thrust_axial_n
+    );
+    assert_eq!(vac.propellant_flow_kg_s, sl.propellant_flow_kg_s);
+    assert!(
+        sl.nozzle_exit_pressure_ratio > 0.4,
+        "Summerfield: {}",
+        sl.nozzle_exit_pressure_ratio
+    );
+}
+
+#[test]
+fn off_and_errors() {
+    let e = engine(20.0);
+    assert_eq!(e.evaluate(0.0, 6.0, 1e5).unwrap().thrust_axial_n, 0.0);
+    let err = e.evaluate(1.5, 6.0, 1e5).unwrap_err();
+    assert!(
+        matches!(
+            err,
+            RocketEngineError::Invalid {
+                name: "throttle",
+                ..
+            }
+        ),
+        "{err}"
+    );
+    let err = e.evaluate(0.5, f64::NAN, 1e5).unwrap_err();
+    assert!(err.to_string().contains("mixture_ratio"), "{err}");
+    let bad = RocketEngine::new(RocketEngineParams {
+        strut_count: 0,
+        ..Default::default()
+    })
+    .unwrap_err();
+    assert!(bad.to_string().contains("strut_count"));
+}
