@@ -3,7 +3,13 @@
 
 use crate::master::graph::{self, Block};
 use crate::master::Wiring;
+use std::fmt::Write as _;
 use std::path::PathBuf;
+
+macro_rules! outln {
+    ($o:expr) => { let _ = writeln!($o); };
+    ($o:expr, $($t:tt)*) => { let _ = writeln!($o, $($t)*); };
+}
 
 /// Arguments of `arcc check`.
 #[derive(Debug, clap::Args)]
@@ -20,6 +26,13 @@ pub struct Args {
 
 /// Runs `arcc check`.
 pub fn run(a: Args) -> anyhow::Result<()> {
+    let mut o = String::new();
+    let r = body(a, &mut o);
+    super::inspect::print_out(&o);
+    r
+}
+
+fn body(a: Args, o: &mut String) -> anyhow::Result<()> {
     let w = Wiring::load(&a.system, &a.sets)?;
     let plan = graph::plan(&w);
     let gs: Vec<String> = plan
@@ -55,23 +68,25 @@ pub fn run(a: Args) -> anyhow::Result<()> {
             "ok": true, "components": w.components.len(), "connections": links,
             "warnings": w.warnings, "gauss_seidel_order": gs, "propagation": order, "loops": loops,
         });
-        println!("{v}");
+        outln!(o, "{v}");
         return Ok(());
     }
     for warning in &w.warnings {
-        println!("warning: {warning}");
+        outln!(o, "warning: {warning}");
     }
-    println!(
+    outln!(
+        o,
         "{}: {} components, {} connections: OK",
         a.system.display(),
         w.components.len(),
         links.len()
     );
     for l in &links {
-        println!("  {l}");
+        outln!(o, "  {l}");
     }
-    println!("Gauss-Seidel order: {}", gs.join(" -> "));
-    println!(
+    outln!(o, "Gauss-Seidel order: {}", gs.join(" -> "));
+    outln!(
+        o,
         "propagation order: {}",
         if order.is_empty() {
             "(none needed)".into()

@@ -7,6 +7,7 @@ mod aero;
 mod atmosphere;
 mod check;
 mod equilibrium;
+mod guidance;
 mod inspect;
 mod package;
 mod rocket;
@@ -36,6 +37,8 @@ pub enum Command {
     Rocket(rocket::Args),
     /// Chemical equilibrium of an H/O/N/Ar mixture at (T,p), (h,p) or (s,p).
     Equilibrium(equilibrium::Args),
+    /// Run the guidance core over scripted navigation inputs from a CSV file.
+    Guidance(guidance::Args),
     /// Simulate an SSP system (.ssd or .ssp) and write CSV results.
     Run(Box<run::Args>),
     /// Print an FMU's identity and variable table.
@@ -54,6 +57,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Atmosphere(a) => atmosphere::run(a),
         Command::Rocket(a) => rocket::run(a),
         Command::Equilibrium(a) => equilibrium::run(a),
+        Command::Guidance(a) => guidance::run(a),
         Command::Run(a) => run::run(*a),
         Command::Inspect(a) => inspect::run(a),
         Command::Check(a) => check::run(a),
