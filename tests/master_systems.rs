@@ -45,3 +45,40 @@ fn val_takeoff_system_conserves_mass() {
     // The aerodynamics FMU answers the speed the dynamics publish: drag grows from zero.
     assert!(t.rows.last().unwrap()[2] > 0.0 && t.rows[0][2].abs() < 1e-6);
 }
+
+/// The four-FMU wiring of examples/master_ascent loads, passes every check and steps.
+#[test]
+fn regress_four_fmu_ascent_wiring_runs() {
+    let root = root();
+    let ids: Vec<String> = [
+        "vehicle_dynamics",
+        "aerodynamics",
+        "guidance",
+        "rocket_engine",
+    ]
+    .iter()
+    .map(|s| s.to_string())
+    .collect();
+    arcc::packaging::cargo_build_release(&root, &ids).unwrap();
+    for id in &ids {
+        arcc::packaging::package(&root, id).unwrap();
+    }
+    let w = Wiring::load(
+        &root.join("examples/master_ascent/SystemStructure.ssd"),
+        &[],
+    )
+    .unwrap();
+    assert_eq!(w.links.len(), 40);
+    let opts = Options {
+        stop_time_s: Some(5.0),
+        stop_when: vec!["guidance.mission_complete".into()],
+        record: vec!["vehicle_dynamics.speed_m_s".into()],
+        ..Options::default()
+    };
+    let mut t = Table::default();
+    let s = master::run(&w, &opts, &mut t).unwrap();
+    assert_eq!(s.steps, 250);
+    assert_eq!(s.stop_reason, "stop time reached");
+    // The takeoff roll has begun: the engine's thrust reached the dynamics.
+    assert!(t.rows.last().unwrap()[1] > 1.0, "{:?}", t.rows.last());
+}
