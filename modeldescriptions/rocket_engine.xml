@@ -34,38 +34,38 @@
     <!-- 10 --><ScalarVariable name="alpha_rad" valueReference="9" description="Angle of attack (unused by the pure rocket)" causality="input" variability="continuous"><Real unit="rad" start="0"/></ScalarVariable>
     <!-- 11 --><ScalarVariable name="throttle" valueReference="10" description="Throttle: chamber pressure over its maximum (0 = off)" causality="input" variability="continuous"><Real min="0" max="1" start="0"/></ScalarVariable>
     <!-- 12 --><ScalarVariable name="mixture_ratio" valueReference="11" description="Rocket oxidizer-to-fuel mass ratio O/F" causality="input" variability="continuous"><Real min="3" max="8" start="6"/></ScalarVariable>
-    <!-- 13 --><ScalarVariable name="thrust_axial_n" valueReference="12" description="Thrust along body x" causality="output" variability="continuous" initial="calculated"><Real unit="N"/></ScalarVariable>
-    <!-- 14 --><ScalarVariable name="thrust_normal_n" valueReference="13" description="Thrust along body z (zero: the nozzles fire along x)" causality="output" variability="continuous" initial="calculated"><Real unit="N"/></ScalarVariable>
-    <!-- 15 --><ScalarVariable name="thrust_moment_nm" valueReference="14" description="Thrust pitching moment about the c.g." causality="output" variability="continuous" initial="calculated"><Real unit="N.m"/></ScalarVariable>
-    <!-- 16 --><ScalarVariable name="propellant_flow_kg_s" valueReference="15" description="Total propellant flow" causality="output" variability="continuous" initial="calculated"><Real unit="kg/s"/></ScalarVariable>
-    <!-- 17 --><ScalarVariable name="lox_flow_kg_s" valueReference="16" description="Liquid oxygen flow" causality="output" variability="continuous" initial="calculated"><Real unit="kg/s"/></ScalarVariable>
-    <!-- 18 --><ScalarVariable name="lh2_flow_kg_s" valueReference="17" description="Liquid hydrogen flow" causality="output" variability="continuous" initial="calculated"><Real unit="kg/s"/></ScalarVariable>
-    <!-- 19 --><ScalarVariable name="air_flow_kg_s" valueReference="18" description="Captured air flow (zero in rocket mode)" causality="output" variability="continuous" initial="calculated"><Real unit="kg/s"/></ScalarVariable>
-    <!-- 20 --><ScalarVariable name="specific_impulse_s" valueReference="19" description="Specific impulse at the ambient pressure (0 when off)" causality="output" variability="continuous" initial="calculated"><Real unit="s"/></ScalarVariable>
-    <!-- 21 --><ScalarVariable name="thrust_augmentation" valueReference="20" description="ARCC thrust over the rockets' own thrust (1 in rocket mode)" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
-    <!-- 22 --><ScalarVariable name="operating_phase" valueReference="21" description="0 ejector, 1 ram, 2 scram, 3 rocket (always 3 here)" causality="output" variability="discrete" initial="calculated"><Integer/></ScalarVariable>
-    <!-- 23 --><ScalarVariable name="chamber_pressure_pa" valueReference="22" description="Rocket chamber pressure (0 when off)" causality="output" variability="continuous" initial="calculated"><Real unit="Pa"/></ScalarVariable>
-    <!-- 24 --><ScalarVariable name="nozzle_exit_pressure_ratio" valueReference="23" description="Nozzle exit pressure over ambient (capped at 1e6; 0 when off)" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
-    <!-- 25 --><ScalarVariable name="nozzle_exit_mach" valueReference="24" description="Nozzle exit Mach number (0 when off)" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 13 --><ScalarVariable name="propellant_exhausted" valueReference="12" description="The tanks are empty (from vehicle_dynamics): the engines give nothing" causality="input" variability="discrete"><Boolean start="false"/></ScalarVariable>
+    <!-- 14 --><ScalarVariable name="thrust_axial_n" valueReference="13" description="Thrust along body x" causality="output" variability="continuous" initial="calculated"><Real unit="N"/></ScalarVariable>
+    <!-- 15 --><ScalarVariable name="thrust_normal_n" valueReference="14" description="Thrust along body z (zero: the nozzles fire along x)" causality="output" variability="continuous" initial="calculated"><Real unit="N"/></ScalarVariable>
+    <!-- 16 --><ScalarVariable name="thrust_moment_nm" valueReference="15" description="Thrust pitching moment about the c.g." causality="output" variability="continuous" initial="calculated"><Real unit="N.m"/></ScalarVariable>
+    <!-- 17 --><ScalarVariable name="propellant_flow_kg_s" valueReference="16" description="Total propellant flow" causality="output" variability="continuous" initial="calculated"><Real unit="kg/s"/></ScalarVariable>
+    <!-- 18 --><ScalarVariable name="lox_flow_kg_s" valueReference="17" description="Liquid oxygen flow" causality="output" variability="continuous" initial="calculated"><Real unit="kg/s"/></ScalarVariable>
+    <!-- 19 --><ScalarVariable name="lh2_flow_kg_s" valueReference="18" description="Liquid hydrogen flow" causality="output" variability="continuous" initial="calculated"><Real unit="kg/s"/></ScalarVariable>
+    <!-- 20 --><ScalarVariable name="air_flow_kg_s" valueReference="19" description="Captured air flow (zero in rocket mode)" causality="output" variability="continuous" initial="calculated"><Real unit="kg/s"/></ScalarVariable>
+    <!-- 21 --><ScalarVariable name="specific_impulse_s" valueReference="20" description="Specific impulse at the ambient pressure (0 when off)" causality="output" variability="continuous" initial="calculated"><Real unit="s"/></ScalarVariable>
+    <!-- 22 --><ScalarVariable name="thrust_augmentation" valueReference="21" description="ARCC thrust over the rockets' own thrust (1 in rocket mode)" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 23 --><ScalarVariable name="operating_phase" valueReference="22" description="0 ejector, 1 ram, 2 scram, 3 rocket (always 3 here)" causality="output" variability="discrete" initial="calculated"><Integer/></ScalarVariable>
+    <!-- 24 --><ScalarVariable name="chamber_pressure_pa" valueReference="23" description="Rocket chamber pressure (0 when off)" causality="output" variability="continuous" initial="calculated"><Real unit="Pa"/></ScalarVariable>
+    <!-- 25 --><ScalarVariable name="nozzle_exit_pressure_ratio" valueReference="24" description="Nozzle exit pressure over ambient (capped at 1e6; 0 when off)" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 26 --><ScalarVariable name="nozzle_exit_mach" valueReference="25" description="Nozzle exit Mach number (0 when off)" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="13" dependencies="8 11 12"/>
-      <Unknown index="14" dependencies="8 11 12"/>
-      <Unknown index="15" dependencies="8 11 12"/>
-      <Unknown index="16" dependencies="8 11 12"/>
-      <Unknown index="17" dependencies="8 11 12"/>
-      <Unknown index="18" dependencies="8 11 12"/>
-      <Unknown index="19" dependencies=""/>
-      <Unknown index="20" dependencies="8 11 12"/>
-      <Unknown index="21" dependencies=""/>
+      <Unknown index="14" dependencies="8 11 12 13"/>
+      <Unknown index="15" dependencies="8 11 12 13"/>
+      <Unknown index="16" dependencies="8 11 12 13"/>
+      <Unknown index="17" dependencies="8 11 12 13"/>
+      <Unknown index="18" dependencies="8 11 12 13"/>
+      <Unknown index="19" dependencies="8 11 12 13"/>
+      <Unknown index="20" dependencies=""/>
+      <Unknown index="21" dependencies="8 11 12 13"/>
       <Unknown index="22" dependencies=""/>
-      <Unknown index="23" dependencies="8 11 12"/>
-      <Unknown index="24" dependencies="8 11 12"/>
-      <Unknown index="25" dependencies="8 11 12"/>
+      <Unknown index="23" dependencies=""/>
+      <Unknown index="24" dependencies="8 11 12 13"/>
+      <Unknown index="25" dependencies="8 11 12 13"/>
+      <Unknown index="26" dependencies="8 11 12 13"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="13"/>
       <Unknown index="14"/>
       <Unknown index="15"/>
       <Unknown index="16"/>
@@ -78,6 +78,7 @@
       <Unknown index="23"/>
       <Unknown index="24"/>
       <Unknown index="25"/>
+      <Unknown index="26"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -203,3 +203,22 @@ fn regress_macro_step_independence() {
         assert!(d < 1e-3, "h = {h}: {d} m");
     }
 }
+
+/// A long roll stays on the ellipsoid at the runway height (no climbing off a flat runway):
+/// 15 km of runway would rise 18 m above a tangent plane.
+#[test]
+fn regress_long_roll_follows_the_earth_surface() {
+    let mut v = Vehicle::new(VehicleParams::default(), 0.0).unwrap();
+    let u = VehicleInputs {
+        thrust_axial_n: 3.0e6,
+        ..Default::default()
+    };
+    for k in 0..1500 {
+        v.step(&u, k as f64 * 0.1, 0.1).unwrap();
+    }
+    let n = v.navigation().unwrap();
+    assert!(n.on_ground);
+    assert!(n.downrange_m > 15e3, "{}", n.downrange_m);
+    assert!(n.altitude_m.abs() < 1e-6, "{} m", n.altitude_m);
+    assert!(n.flight_path_angle_rad.abs() < 1e-12);
+}

@@ -68,7 +68,7 @@ fn regress_four_fmu_ascent_wiring_runs() {
         &[],
     )
     .unwrap();
-    assert_eq!(w.links.len(), 40);
+    assert_eq!(w.links.len(), 41);
     let opts = Options {
         stop_time_s: Some(5.0),
         stop_when: vec!["guidance.mission_complete".into()],

@@ -1,10 +1,14 @@
-//! The runway: a straight line in the tangent plane at the start of the roll, with the ground
-//! reaction, wheel friction, the nose-gear and tail-strike pitch limits, and liftoff.
+//! The runway: the line along the start heading, laid on the ellipsoid at the runway height
+//! (the tangent-plane point projected down along the normal), with the ground reaction, wheel
+//! friction, the nose-gear and tail-strike pitch limits, and liftoff.
 //!
 //! On the ground the Coriolis acceleration (2ωv, under 0.02 m/s² at 130 m/s, mostly lateral)
 //! is neglected; the centrifugal term is in the effective gravity.
 
-use super::earth::{ecef_to_eci, enu_axes, geodetic_to_ecef, rotation_vector, Geodetic};
+use super::earth::{
+    ecef_to_eci, ecef_to_geodetic_full, enu_axes, enu_axes_from, geodetic_to_ecef, rotation_vector,
+    Geodetic,
+};
 use super::gravity;
 use super::params::VehicleInputs;
 use nalgebra::Vector3;
@@ -21,6 +25,8 @@ pub struct Runway {
     pub up_ecef: Vector3<f64>,
     /// Heading of the runway from north (rad).
     pub heading_rad: f64,
+    /// Runway height above the ellipsoid (m).
+    pub altitude_m: f64,
     /// Effective gravity (gravity plus centrifugal) along −up (m/s²).
     pub gravity_m_s2: f64,
 }
@@ -39,6 +45,7 @@ impl Runway {
             along_ecef: n * c + e * s,
             up_ecef: u,
             heading_rad,
+            altitude_m: at.altitude_m,
             gravity_m_s2: -g_eff.dot(&u),
         }
     }
@@ -46,8 +53,13 @@ impl Runway {
     /// Inertial position and velocity of a point `s_m` along the runway rolling at `v_m_s`,
     /// at Earth rotation angle `theta_g`.
     pub fn to_inertial(&self, s_m: f64, v_m_s: f64, theta_g: f64) -> (Vector3<f64>, Vector3<f64>) {
-        let p = self.origin_ecef + self.along_ecef * s_m;
-        let v_ecef = self.along_ecef * v_m_s + rotation_vector().cross(&p);
+        let (mut g, [sl, cl, so, co]) =
+            ecef_to_geodetic_full(&(self.origin_ecef + self.along_ecef * s_m));
+        g.altitude_m = self.altitude_m;
+        let p = geodetic_to_ecef(&g);
+        let [_, _, up] = enu_axes_from(sl, cl, so, co);
+        let along = (self.along_ecef - up * self.along_ecef.dot(&up)).normalize();
+        let v_ecef = along * v_m_s + rotation_vector().cross(&p);
         (ecef_to_eci(&p, theta_g), ecef_to_eci(&v_ecef, theta_g))
     }
 }

@@ -13,17 +13,18 @@ arcc::fmi2_variables! {
     alpha_rad: Real, Input, Continuous, "rad", start Some(0.0), "Angle of attack (unused by the pure rocket)";
     throttle: Real, Input, Continuous, "", start Some(0.0), min 0.0, max 1.0, "Throttle: chamber pressure over its maximum (0 = off)";
     mixture_ratio: Real, Input, Continuous, "", start Some(6.0), min 3.0, max 8.0, "Rocket oxidizer-to-fuel mass ratio O/F";
-    thrust_axial_n: Real, Output, Continuous, "N", start None, "Thrust along body x", deps [ambient_pressure_pa, throttle, mixture_ratio];
-    thrust_normal_n: Real, Output, Continuous, "N", start None, "Thrust along body z (zero: the nozzles fire along x)", deps [ambient_pressure_pa, throttle, mixture_ratio];
-    thrust_moment_nm: Real, Output, Continuous, "N.m", start None, "Thrust pitching moment about the c.g.", deps [ambient_pressure_pa, throttle, mixture_ratio];
-    propellant_flow_kg_s: Real, Output, Continuous, "kg/s", start None, "Total propellant flow", deps [ambient_pressure_pa, throttle, mixture_ratio];
-    lox_flow_kg_s: Real, Output, Continuous, "kg/s", start None, "Liquid oxygen flow", deps [ambient_pressure_pa, throttle, mixture_ratio];
-    lh2_flow_kg_s: Real, Output, Continuous, "kg/s", start None, "Liquid hydrogen flow", deps [ambient_pressure_pa, throttle, mixture_ratio];
+    propellant_exhausted: Boolean, Input, Discrete, "", start Some(0.0), "The tanks are empty (from vehicle_dynamics): the engines give nothing";
+    thrust_axial_n: Real, Output, Continuous, "N", start None, "Thrust along body x", deps [ambient_pressure_pa, throttle, mixture_ratio, propellant_exhausted];
+    thrust_normal_n: Real, Output, Continuous, "N", start None, "Thrust along body z (zero: the nozzles fire along x)", deps [ambient_pressure_pa, throttle, mixture_ratio, propellant_exhausted];
+    thrust_moment_nm: Real, Output, Continuous, "N.m", start None, "Thrust pitching moment about the c.g.", deps [ambient_pressure_pa, throttle, mixture_ratio, propellant_exhausted];
+    propellant_flow_kg_s: Real, Output, Continuous, "kg/s", start None, "Total propellant flow", deps [ambient_pressure_pa, throttle, mixture_ratio, propellant_exhausted];
+    lox_flow_kg_s: Real, Output, Continuous, "kg/s", start None, "Liquid oxygen flow", deps [ambient_pressure_pa, throttle, mixture_ratio, propellant_exhausted];
+    lh2_flow_kg_s: Real, Output, Continuous, "kg/s", start None, "Liquid hydrogen flow", deps [ambient_pressure_pa, throttle, mixture_ratio, propellant_exhausted];
     air_flow_kg_s: Real, Output, Continuous, "kg/s", start None, "Captured air flow (zero in rocket mode)", deps [];
-    specific_impulse_s: Real, Output, Continuous, "s", start None, "Specific impulse at the ambient pressure (0 when off)", deps [ambient_pressure_pa, throttle, mixture_ratio];
+    specific_impulse_s: Real, Output, Continuous, "s", start None, "Specific impulse at the ambient pressure (0 when off)", deps [ambient_pressure_pa, throttle, mixture_ratio, propellant_exhausted];
     thrust_augmentation: Real, Output, Continuous, "", start None, "ARCC thrust over the rockets' own thrust (1 in rocket mode)", deps [];
     operating_phase: Integer, Output, Discrete, "", start None, "0 ejector, 1 ram, 2 scram, 3 rocket (always 3 here)", deps [];
-    chamber_pressure_pa: Real, Output, Continuous, "Pa", start None, "Rocket chamber pressure (0 when off)", deps [ambient_pressure_pa, throttle, mixture_ratio];
-    nozzle_exit_pressure_ratio: Real, Output, Continuous, "", start None, "Nozzle exit pressure over ambient (capped at 1e6; 0 when off)", deps [ambient_pressure_pa, throttle, mixture_ratio];
-    nozzle_exit_mach: Real, Output, Continuous, "", start None, "Nozzle exit Mach number (0 when off)", deps [ambient_pressure_pa, throttle, mixture_ratio];
+    chamber_pressure_pa: Real, Output, Continuous, "Pa", start None, "Rocket chamber pressure (0 when off)", deps [ambient_pressure_pa, throttle, mixture_ratio, propellant_exhausted];
+    nozzle_exit_pressure_ratio: Real, Output, Continuous, "", start None, "Nozzle exit pressure over ambient (capped at 1e6; 0 when off)", deps [ambient_pressure_pa, throttle, mixture_ratio, propellant_exhausted];
+    nozzle_exit_mach: Real, Output, Continuous, "", start None, "Nozzle exit Mach number (0 when off)", deps [ambient_pressure_pa, throttle, mixture_ratio, propellant_exhausted];
 }
