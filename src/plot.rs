@@ -17,6 +17,9 @@ pub struct Panel {
     pub lines: Vec<(String, Vec<(f64, f64)>)>,
 }
 
+/// The most points drawn per line; longer series are thinned evenly (the last point kept).
+const MAX_POINTS: usize = 2000;
+
 const COLOURS: [RGBColor; 6] = [
     RGBColor(31, 119, 180),
     RGBColor(214, 39, 40),
@@ -73,9 +76,11 @@ pub fn panels_svg(
             .draw()?;
         for (i, (name, points)) in panel.lines.iter().enumerate() {
             let colour = COLOURS[i % COLOURS.len()];
+            // At most about MAX_POINTS points per line: plenty for the eye, small files.
+            let every = points.len().div_ceil(MAX_POINTS).max(1);
             chart
                 .draw_series(LineSeries::new(
-                    points.iter().copied(),
+                    points.iter().step_by(every).chain(points.last()).copied(),
                     colour.stroke_width(2),
                 ))?
                 .label(name.as_str())

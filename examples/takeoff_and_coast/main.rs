@@ -182,10 +182,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         if let Some((t, s)) = liftoff {
             println!("liftoff at t = {t:.2} s after {s:.0} m; apex {:.1} km; end t = {t_end:.1} s, {:.1} km downrange", top / 1e3, last[2] / 1e3);
         }
-        // Every 10th row is plenty for the eye and keeps the SVG small.
         let series = |i: usize, scale: f64| {
             rows.iter()
-                .step_by(10)
                 .map(|(t, r)| (*t, r[i] * scale))
                 .collect::<Vec<_>>()
         };
@@ -226,7 +224,6 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 lines: vec![(
                     "path".into(),
                     rows.iter()
-                        .step_by(10)
                         .map(|(_, r)| (r[2] * 1e-3, r[0] * 1e-3))
                         .collect(),
                 )],
