@@ -120,6 +120,9 @@ fn body(a: Args, o: &mut String) -> anyhow::Result<()> {
             v.description
         );
     }
+    for w in &md.warnings {
+        eprintln!("warning: {}: {w}", a.fmu.display());
+    }
     Ok(())
 }
 

@@ -121,6 +121,8 @@ pub struct ModelDescription {
     pub variables: Vec<ScalarVariable>,
     /// `ModelStructure/Outputs`.
     pub outputs: Vec<OutputDependencies>,
+    /// Attributes FMI 2.0 does not define, which the parse ignored (one line each).
+    pub warnings: Vec<String>,
 }
 
 fn bad(path: &Path, reason: impl Into<String>) -> MasterError {
@@ -321,6 +323,7 @@ pub fn parse(text: &str, path: &Path) -> Result<ModelDescription> {
         default_experiment,
         variables,
         outputs,
+        warnings: super::attributes::unknown_attributes(text),
     })
 }
 

@@ -7,6 +7,7 @@
 //! [`check`]s), [`graph`] (Tarjan SCCs and the evaluation order), [`simulation`] (the
 //! algorithms), [`results`] (CSV) and [`plot`].
 
+pub mod attributes;
 pub mod check;
 pub mod control;
 pub mod description;

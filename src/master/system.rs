@@ -76,13 +76,24 @@ impl Wiring {
                 fmu: Fmu::open(&c.source)?,
             });
         }
+        let warnings = components
+            .iter()
+            .flat_map(|c| {
+                let file = c.fmu.path.display().to_string();
+                c.fmu
+                    .description
+                    .warnings
+                    .iter()
+                    .map(move |m| format!("{file}: {m}"))
+            })
+            .collect();
         let mut w = Self {
             path: path.to_path_buf(),
             ssp,
             components,
             links: Vec::new(),
             parameters: Vec::new(),
-            warnings: Vec::new(),
+            warnings,
         };
         check::resolve(&mut w, sets)?;
         Ok(w)
