@@ -20,3 +20,4 @@ pub mod packaging;
 pub mod plot;
 pub mod thermo;
 pub mod units;
+pub mod validation;

@@ -3,6 +3,7 @@
 
 use arcc::engine::{RocketEngine, RocketEngineError, RocketEngineParams};
 use arcc::thermo::{rocket_performance, RocketInput};
+use arcc::validation::InvalidValue;
 
 fn engine(eps: f64) -> RocketEngine {
     RocketEngine::new(RocketEngineParams {
@@ -80,10 +81,10 @@ fn off_and_errors() {
     assert!(
         matches!(
             err,
-            RocketEngineError::Invalid {
+            RocketEngineError::Invalid(InvalidValue {
                 name: "throttle",
                 ..
-            }
+            })
         ),
         "{err}"
     );

@@ -8,7 +8,7 @@ use nalgebra::Vector3;
 
 fn rejected(p: GuidanceParams) -> String {
     match Guidance::new(p) {
-        Err(e @ GuidanceError::Parameter { .. }) => e.to_string(),
+        Err(e @ GuidanceError::Parameter(_)) => e.to_string(),
         other => panic!("accepted or wrong error: {other:?}"),
     }
 }

@@ -94,36 +94,14 @@ pub struct VehicleInputs {
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum DynamicsError {
     /// A parameter is outside its physical range.
-    #[error("parameter `{name}` = {value} is invalid: {reason}")]
-    Parameter {
-        /// Parameter name.
-        name: &'static str,
-        /// Its value.
-        value: f64,
-        /// Why it is rejected.
-        reason: &'static str,
-    },
+    #[error("parameter {0}")]
+    Parameter(#[from] crate::validation::InvalidValue),
     /// The state left the model's domain (for example inside the Earth).
     #[error("state out of domain: {0}")]
     Domain(String),
 }
 
-fn check(
-    name: &'static str,
-    value: f64,
-    ok: bool,
-    reason: &'static str,
-) -> Result<(), DynamicsError> {
-    if ok && value.is_finite() {
-        Ok(())
-    } else {
-        Err(DynamicsError::Parameter {
-            name,
-            value,
-            reason,
-        })
-    }
-}
+use crate::validation::require as check;
 
 impl VehicleParams {
     /// Checks every parameter, naming the first one that is wrong.

@@ -57,15 +57,8 @@ impl Default for RocketEngineParams {
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum RocketEngineError {
     /// A parameter or input outside its range.
-    #[error("`{name}` = {value} is invalid: {reason}")]
-    Invalid {
-        /// The variable.
-        name: &'static str,
-        /// Its value.
-        value: f64,
-        /// Why.
-        reason: &'static str,
-    },
+    #[error(transparent)]
+    Invalid(#[from] crate::validation::InvalidValue),
     /// The thermochemistry failed while tabulating.
     #[error("rocket performance at O/F {mixture_ratio}: {source}")]
     Thermo {
@@ -118,22 +111,7 @@ pub struct RocketEngineOutputs {
     pub nozzle_exit_mach: f64,
 }
 
-fn invalid(
-    name: &'static str,
-    value: f64,
-    ok: bool,
-    reason: &'static str,
-) -> Result<(), RocketEngineError> {
-    if ok && value.is_finite() {
-        Ok(())
-    } else {
-        Err(RocketEngineError::Invalid {
-            name,
-            value,
-            reason,
-        })
-    }
-}
+use crate::validation::require as invalid;
 
 impl RocketEngine {
     /// Checks the parameters and tabulates the performance (about 20 equilibrium expansions).

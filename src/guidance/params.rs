@@ -140,15 +140,8 @@ impl Default for GuidanceParams {
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum GuidanceError {
     /// A parameter is out of range, or the targets are impossible.
-    #[error("parameter `{name}` = {value} is invalid: {reason}")]
-    Parameter {
-        /// Parameter name.
-        name: &'static str,
-        /// Its value.
-        value: f64,
-        /// Why it is rejected.
-        reason: &'static str,
-    },
+    #[error("parameter {0}")]
+    Parameter(#[from] crate::validation::InvalidValue),
     /// No guidance input has this name.
     #[error("`{0}` is not a guidance input")]
     UnknownInput(String),

@@ -2,22 +2,7 @@
 
 use super::params::{GuidanceError, GuidanceParams};
 
-fn check(
-    name: &'static str,
-    value: f64,
-    ok: bool,
-    reason: &'static str,
-) -> Result<(), GuidanceError> {
-    if ok && value.is_finite() {
-        Ok(())
-    } else {
-        Err(GuidanceError::Parameter {
-            name,
-            value,
-            reason,
-        })
-    }
-}
+use crate::validation::require as check;
 
 impl GuidanceParams {
     /// Checks every parameter and the feasibility of the target, naming the first culprit.
