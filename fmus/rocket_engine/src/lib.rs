@@ -60,9 +60,15 @@ impl Model for RocketEngineFmu {
             .engine
             .as_ref()
             .ok_or_else(|| ModelError::Error("rocket_engine is not initialized".into()))?;
+        // Empty tanks (from vehicle_dynamics): the engines give nothing, whatever the throttle.
+        let throttle = if v.boolean(Vr::propellant_exhausted) {
+            0.0
+        } else {
+            v.real(Vr::throttle)
+        };
         let o = engine
             .evaluate(
-                v.real(Vr::throttle),
+                throttle,
                 v.real(Vr::mixture_ratio),
                 v.real(Vr::ambient_pressure_pa),
             )
