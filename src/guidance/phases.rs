@@ -6,7 +6,7 @@
 //! | 0 takeoff roll | start on the ground | full throttle, pitch 0 |
 //! | 1 rotation | speed ≥ `rotation_speed_m_s` | pitch ramps at 3°/s to `rotation_pitch_rad` |
 //! | 2 climb | wheels off the runway | flight path to `climb_flight_path_angle_rad` |
-//! | 3 constant-q | q ≥ 97 % of `climb_dynamic_pressure_pa` | flight path from the q law, thrust bled above q |
+//! | 3 constant-q | q ≥ 97 % of `climb_dynamic_pressure_pa`, off the ground | flight path from the q law, thrust bled above q |
 //! | 4 transition | Mach ≥ `transition_mach`, altitude ≥ `transition_altitude_m`, or the air flow falls below `transition_air_flow_kg_s` | pull-up to `pullup_flight_path_angle_rad` |
 //! | 5 rocket ascent | γ ≥ 95 % of the pull-up angle, or q < `blend_low_dynamic_pressure_pa` | PEG linear-tangent steering to the transfer orbit |
 //! | 6 coast | apoapsis reaches the target (fractional last step) | engine off, pitch 0 |
@@ -178,8 +178,12 @@ pub fn next_phase(g: &Guidance, c: &Context, inp: &GuidanceInputs) -> Option<Pha
     let next = match g.phase {
         Phase::TakeoffRoll => inp.speed_m_s >= p.rotation_speed_m_s,
         Phase::Rotation => !inp.on_ground,
+        // Airborne only: a vehicle that settles back on the runway keeps the climb law (which
+        // pitches up to lift off again) instead of holding q on its wheels.
         Phase::Climb => {
-            inp.dynamic_pressure_pa >= 0.97 * p.climb_dynamic_pressure_pa || transition_due(g, inp)
+            !inp.on_ground
+                && (inp.dynamic_pressure_pa >= 0.97 * p.climb_dynamic_pressure_pa
+                    || transition_due(g, inp))
         }
         Phase::ConstantQ => transition_due(g, inp),
         Phase::Transition => {

@@ -1,0 +1,45 @@
+//! The climb does not hand over to the constant-q phase while the wheels are on the runway.
+
+use arcc::guidance::{Guidance, GuidanceInputs, GuidanceParams, Phase};
+
+fn inputs(on_ground: bool, speed_m_s: f64, altitude_m: f64) -> GuidanceInputs {
+    GuidanceInputs {
+        on_ground,
+        speed_m_s,
+        altitude_m,
+        mach: speed_m_s / 340.0,
+        // q = ½ ρ V² at sea level (ρ = 1.225 kg/m³).
+        dynamic_pressure_pa: 0.5 * 1.225 * speed_m_s * speed_m_s,
+        ambient_temperature_k: 288.15,
+        mass_kg: 350e3,
+        thrust_axial_n: 4e6,
+        specific_impulse_s: 400.0,
+        ..GuidanceInputs::default()
+    }
+}
+
+/// Roll, rotation, lift-off, then the vehicle settles back on the runway at 300 m/s (q 55 kPa,
+/// above the 50 kPa hold): guidance stays in the climb until it is airborne again, and only
+/// then enters the constant-q phase.
+#[test]
+fn regress_no_constant_q_on_the_runway() {
+    let mut g = Guidance::new(GuidanceParams::default()).unwrap();
+    let h = 0.02;
+    let mut t = 0.0;
+    let mut step = |g: &mut Guidance, inp: GuidanceInputs| {
+        g.step(&inp, t, h).unwrap();
+        t += h;
+    };
+    step(&mut g, inputs(true, 0.0, 0.0));
+    assert_eq!(g.phase, Phase::TakeoffRoll);
+    step(&mut g, inputs(true, 130.0, 0.0));
+    assert_eq!(g.phase, Phase::Rotation);
+    step(&mut g, inputs(false, 160.0, 5.0));
+    assert_eq!(g.phase, Phase::Climb);
+    for _ in 0..100 {
+        step(&mut g, inputs(true, 300.0, 0.0));
+    }
+    assert_eq!(g.phase, Phase::Climb);
+    step(&mut g, inputs(false, 300.0, 20.0));
+    assert_eq!(g.phase, Phase::ConstantQ);
+}
