@@ -36,6 +36,7 @@ pub fn plot_svg(table: &Table, vars: &[String], out: &Path) -> Result<()> {
         .file_stem()
         .map(|s| s.to_string_lossy().into_owned())
         .unwrap_or_default();
-    panels_svg(out, &title, &panels, 1)
+    let columns = if panels.len() > 3 { 2 } else { 1 };
+    panels_svg(out, &title, &panels, columns)
         .map_err(|e| MasterError::Setting(format!("{}: plotting failed: {e:#}", out.display())))
 }
