@@ -7,6 +7,7 @@
 
 pub mod description;
 pub mod export;
+mod export_macro;
 pub mod ffi;
 pub mod guard;
 pub mod instance;
