@@ -45,19 +45,14 @@ fn payload_text(payload: &(dyn std::any::Any + Send)) -> String {
 /// Runs `f`, turning a panic into `Err(message)`.
 pub fn guarded<R>(f: impl FnOnce() -> R) -> Result<R, String> {
     install_hook();
-    // One thread-local access per call: this runs on every FMI call.
-    INSIDE
-        .with(|inside| {
-            let was_inside = inside.replace(true);
-            let result = panic::catch_unwind(AssertUnwindSafe(f));
-            inside.set(was_inside);
-            result
-        })
-        .map_err(|payload| {
-            MESSAGE
-                .with(|m| m.borrow_mut().take())
-                .unwrap_or_else(|| payload_text(payload.as_ref()))
-        })
+    let was_inside = INSIDE.with(|i| i.replace(true));
+    let result = panic::catch_unwind(AssertUnwindSafe(f));
+    INSIDE.with(|i| i.set(was_inside));
+    result.map_err(|payload| {
+        MESSAGE
+            .with(|m| m.borrow_mut().take())
+            .unwrap_or_else(|| payload_text(payload.as_ref()))
+    })
 }
 
 #[cfg(test)]
