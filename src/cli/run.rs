@@ -1,6 +1,6 @@
 //! `arcc run SYSTEM`: simulate an SSP system and write its results as CSV.
 
-use crate::master::results::{Both, Csv, RowSink, Table};
+use crate::master::results::{Both, Csv, RowSink, Table, Thinned};
 use crate::master::{self, Algorithm, Options, Wiring};
 use std::path::PathBuf;
 
@@ -48,6 +48,9 @@ pub struct Args {
     /// The results file.
     #[arg(long, default_value = "results.csv")]
     pub out: PathBuf,
+    /// Write one row per this much simulated time (s), plus the last; default: every step.
+    #[arg(long, value_name = "S")]
+    pub output_interval: Option<f64>,
     /// Variables to plot, comma separated.
     #[arg(long, value_delimiter = ',')]
     pub plot: Vec<String>,
@@ -101,13 +104,20 @@ pub fn run(a: Args) -> anyhow::Result<()> {
     for w in &wiring.warnings {
         eprintln!("warning: {w}");
     }
+    if let Some(dt) = a.output_interval {
+        anyhow::ensure!(
+            dt.is_finite() && dt > 0.0,
+            "--output-interval must be a positive number of seconds, got {dt}"
+        );
+    }
     let mut csv = Csv::create(&a.out)?;
     let mut table = Table::default();
     let plotting = !a.plot.is_empty();
-    let result = if plotting {
-        master::run(&wiring, &opts, &mut Both(&mut csv, &mut table))
-    } else {
-        master::run(&wiring, &opts, &mut csv as &mut dyn RowSink)
+    let mut both = Both(&mut csv, &mut table);
+    let sink: &mut dyn RowSink = if plotting { &mut both } else { both.0 };
+    let result = match a.output_interval {
+        Some(dt) => master::run(&wiring, &opts, &mut Thinned::new(sink, dt)),
+        None => master::run(&wiring, &opts, sink),
     };
     let summary = result.map_err(|e| {
         anyhow::anyhow!(

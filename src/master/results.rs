@@ -178,3 +178,79 @@ impl RowSink for Both<'_> {
         a
     }
 }
+
+/// Thins the rows handed to `inner` to one per `interval_s` of simulated time: the first row,
+/// then the first row at or after each multiple of the interval, and always the last row of the
+/// run (written at `finish`, so a failed run keeps its last good state too). The master still
+/// steps at its own macro step; only what is written is thinned.
+pub struct Thinned<'a> {
+    inner: &'a mut dyn RowSink,
+    interval_s: f64,
+    next_s: f64,
+    pending: Option<(f64, Vec<f64>)>,
+}
+
+impl<'a> Thinned<'a> {
+    /// Thins to one row per `interval_s` (> 0) of simulated time.
+    pub fn new(inner: &'a mut dyn RowSink, interval_s: f64) -> Self {
+        Self {
+            inner,
+            interval_s,
+            next_s: f64::NEG_INFINITY,
+            pending: None,
+        }
+    }
+}
+
+impl RowSink for Thinned<'_> {
+    fn columns(&mut self, names: &[String]) -> Result<()> {
+        self.inner.columns(names)
+    }
+    fn row(&mut self, t_s: f64, values: &[f64]) -> Result<()> {
+        // A relative slack of 1e-9 interval keeps n*h round-off from skipping a multiple.
+        if t_s >= self.next_s - 1e-9 * self.interval_s {
+            self.inner.row(t_s, values)?;
+            self.next_s = ((t_s / self.interval_s + 1e-9).floor() + 1.0) * self.interval_s;
+            self.pending = None;
+        } else {
+            match &mut self.pending {
+                Some((t, v)) => {
+                    *t = t_s;
+                    v.clear();
+                    v.extend_from_slice(values);
+                }
+                None => self.pending = Some((t_s, values.to_vec())),
+            }
+        }
+        Ok(())
+    }
+    fn finish(&mut self) -> Result<()> {
+        if let Some((t, v)) = self.pending.take() {
+            self.inner.row(t, &v)?;
+        }
+        self.inner.finish()
+    }
+}
+
+#[cfg(test)]
+mod thinning_tests {
+    use super::*;
+
+    #[test]
+    fn one_row_per_interval_plus_the_last() {
+        let mut table = Table::default();
+        {
+            let mut thin = Thinned::new(&mut table, 1.0);
+            thin.columns(&["x".to_string()]).unwrap();
+            for k in 0..=25 {
+                let t = k as f64 * 0.1; // 0.1 s steps: t is n*h with round-off
+                thin.row(t, &[t]).unwrap();
+            }
+            thin.finish().unwrap();
+        }
+        let times: Vec<f64> = table.rows.iter().map(|r| r[0]).collect();
+        assert_eq!(times.len(), 4, "{times:?}");
+        assert!((times[1] - 1.0).abs() < 1e-12 && (times[2] - 2.0).abs() < 1e-12);
+        assert!((times[3] - 2.5).abs() < 1e-12);
+    }
+}

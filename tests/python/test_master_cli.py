@@ -55,6 +55,23 @@ def test_plot_and_stop_condition(tmp_path):
     assert svg.read_text().startswith("<svg")
 
 
+def test_output_interval_thins_the_rows_but_keeps_the_stop_row(tmp_path):
+    ssd = write_ssd(tmp_path, [("engine", master_fmu("mt_rocket")), ("body", master_fmu("mt_point_mass"))],
+                    [("engine.thrust_n", "body.force_n"), ("engine.propellant_flow_kg_s", "body.propellant_flow_kg_s")],
+                    stop=500.0, step=0.1)
+    full, thin = tmp_path / "full.csv", tmp_path / "thin.csv"
+    run_arcc("run", ssd, "--out", full, "--stop-when", "body.altitude_m < 0")
+    run_arcc("run", ssd, "--out", thin, "--stop-when", "body.altitude_m < 0", "--output-interval", "5")
+    f, t = read_csv(full), read_csv(thin)
+    # One row per 5 s of the 0.1 s steps, plus the row where the stop condition held.
+    np.testing.assert_allclose(np.diff(t["time"][:-1]), 5.0, atol=1e-9)
+    assert t["time"][-1] == f["time"][-1]
+    assert t["body.altitude_m"][-1] == f["body.altitude_m"][-1] < 0.0
+    # The thinned rows are the full run's rows at those times, not a re-run at a coarser step.
+    idx = np.searchsorted(f["time"], t["time"][:-1] - 1e-9)
+    np.testing.assert_array_equal(t["body.altitude_m"][:-1], f["body.altitude_m"][idx])
+
+
 def test_fatal_makes_no_further_calls(tmp_path):
     """A panic inside the FMU becomes fmi2Fatal; the master stops, makes no further call to that
     instance (not even fmi2FreeInstance) and exits cleanly with the rows so far."""
