@@ -5,7 +5,7 @@ mod master_support;
 
 use arcc::master::results::Table;
 use arcc::master::{self, Options, Wiring};
-use master_support::root;
+use master_support::{product_fmus, root};
 
 /// Runway to orbit through `arcc::master`: the run must end on `guidance.mission_complete`
 /// (not on the stop time or the below-ground stop) in the target orbit, without exceeding the
@@ -13,19 +13,7 @@ use master_support::root;
 #[test]
 fn regress_master_ascent_reaches_orbit() {
     let root = root();
-    let ids: Vec<String> = [
-        "vehicle_dynamics",
-        "aerodynamics",
-        "guidance",
-        "rocket_engine",
-    ]
-    .iter()
-    .map(|s| s.to_string())
-    .collect();
-    arcc::packaging::cargo_build_release(&root, &ids).unwrap();
-    for id in &ids {
-        arcc::packaging::package(&root, id).unwrap();
-    }
+    product_fmus();
     let w = Wiring::load(
         &root.join("examples/master_ascent/SystemStructure.ssd"),
         &[],

@@ -13,11 +13,7 @@ use master_support::*;
 fn val_takeoff_system_conserves_mass() {
     let _ = fmu_dir();
     let root = root();
-    let ids = vec!["vehicle_dynamics".to_string(), "aerodynamics".to_string()];
-    arcc::packaging::cargo_build_release(&root, &ids).unwrap();
-    for id in &ids {
-        arcc::packaging::package(&root, id).unwrap();
-    }
+    product_fmus();
     let ssd = root.join("examples/master_takeoff/SystemStructure.ssd");
     let w = Wiring::load(&ssd, &[]).unwrap();
     let opts = Options {
@@ -50,19 +46,7 @@ fn val_takeoff_system_conserves_mass() {
 #[test]
 fn regress_four_fmu_ascent_wiring_runs() {
     let root = root();
-    let ids: Vec<String> = [
-        "vehicle_dynamics",
-        "aerodynamics",
-        "guidance",
-        "rocket_engine",
-    ]
-    .iter()
-    .map(|s| s.to_string())
-    .collect();
-    arcc::packaging::cargo_build_release(&root, &ids).unwrap();
-    for id in &ids {
-        arcc::packaging::package(&root, id).unwrap();
-    }
+    product_fmus();
     let w = Wiring::load(
         &root.join("examples/master_ascent/SystemStructure.ssd"),
         &[],

@@ -36,13 +36,32 @@ pub fn fmu_dir() -> &'static Path {
         for id in IDS {
             let so = target.join("release").join(format!("lib{id}.so"));
             let lib = std::fs::read(&so).unwrap();
-            // Written aside and renamed, so that a concurrent reader never sees half a file.
-            let tmp = dir.join(format!("{id}.fmu.{}", std::process::id()));
-            arcc::packaging::write_fmu(&tmp, id, xml_of(&so).as_bytes(), &lib, None).unwrap();
-            std::fs::rename(&tmp, dir.join(format!("{id}.fmu"))).unwrap();
+            let out = dir.join(format!("{id}.fmu"));
+            arcc::packaging::write_fmu(&out, id, xml_of(&so).as_bytes(), &lib, None).unwrap();
         }
         dir
     })
+}
+
+/// The project's four product FMUs, built and packaged into `target/fmu/` once per test binary.
+pub fn product_fmus() {
+    static DONE: OnceLock<()> = OnceLock::new();
+    DONE.get_or_init(|| {
+        let root = root();
+        let ids: Vec<String> = [
+            "vehicle_dynamics",
+            "aerodynamics",
+            "guidance",
+            "rocket_engine",
+        ]
+        .iter()
+        .map(|s| s.to_string())
+        .collect();
+        arcc::packaging::cargo_build_release(&root, &ids).expect("building the product FMUs");
+        for id in &ids {
+            arcc::packaging::package(&root, id).expect("packaging a product FMU");
+        }
+    });
 }
 
 /// The path of a packaged test FMU.
