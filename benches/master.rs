@@ -67,6 +67,20 @@ fn main() {
         H_S,
     );
     let w = Wiring::load(&ssd, &["i1.u=1".into()]).unwrap();
+    // ARCC_BENCH_ONLY=gs runs just the Gauss-Seidel master, once (for callgrind: the
+    // instruction count per step is the difference of two such runs over their step counts).
+    if std::env::var("ARCC_BENCH_ONLY").as_deref() == Ok("gs") {
+        let opts = Options {
+            algorithm: Some(Algorithm::GaussSeidel),
+            stop_time_s: Some(steps as f64 * H_S),
+            step_s: Some(H_S),
+            rollback: false,
+            ..Options::default()
+        };
+        let s = master::run(&w, &opts, &mut NoRows).unwrap();
+        println!("{} steps", s.steps);
+        return;
+    }
     let direct_ns = measure(steps, direct);
 
     // The FMI calls of one Gauss-Seidel sweep, by hand, through the master's Instance wrapper.
@@ -173,10 +187,13 @@ fn main() {
     } else {
         "python3".into()
     };
+    let container_copy = d.join("fmucontainer_chain.fmu");
+    let _ = std::fs::remove_file(&container_copy);
     let peers = std::process::Command::new(python)
         .arg(root().join("benches/master_peers.py"))
         .arg(fmu_dir())
         .arg((steps / 10).max(1000).to_string())
+        .arg(&container_copy)
         .stderr(std::process::Stdio::null())
         .output();
     match peers {
@@ -185,23 +202,82 @@ fn main() {
             let line = text.lines().last().unwrap_or("{}");
             let v: serde_json::Value = serde_json::from_str(line).unwrap_or_default();
             println!("Peers on the same FMUs, ns per macro step:");
-            let mut fastest = f64::INFINITY;
+            // (peer ns, the ratio to our Gauss-Seidel) of the fastest peer.
+            let mut fastest = (f64::INFINITY, f64::NAN);
             if let Some(ns) = v.get("fmpy_one_dostep_ns").and_then(|x| x.as_f64()) {
                 println!("  (one fmpy doStep on one trivial FMU: {ns:.1}, included in the fmucontainer figure)");
             }
             for key in ["fmpy_loop_ns", "libcosim_1core_ns", "fmucontainer_ns"] {
                 if let Some(ns) = v.get(key).and_then(|x| x.as_f64()) {
-                    fastest = fastest.min(ns);
+                    if ns < fastest.0 {
+                        fastest = (ns, ns / gs_ns);
+                    }
                     println!("  {key:<38} {ns:10.1}   ({:.1} x our Gauss-Seidel)", ns / gs_ns);
                 }
             }
             for (k, e) in v.as_object().into_iter().flatten().filter(|(k, _)| k.ends_with("_error")) {
                 println!("  {k}: {e}");
             }
-            if fastest.is_finite() {
-                println!("  fastest peer / our Gauss-Seidel: {:.1}", fastest / gs_ns);
+            if let Some((ns, ours)) =
+                container_from_rust(&container_copy, steps, run(Algorithm::GaussSeidel, false))
+            {
+                if ns < fastest.0 {
+                    fastest = (ns, ns / ours);
+                }
+                println!(
+                    "  fmucontainer_from_rust_ns              {ns:10.1}   ({:.1} x our Gauss-Seidel measured in alternation with it: {ours:.1} ns)",
+                    ns / ours
+                );
+                println!("    (the same container FMU, one fmi2DoStep per step from Rust, no Python)");
+            }
+            if fastest.0.is_finite() {
+                println!("  fastest peer / our Gauss-Seidel: {:.1}", fastest.1);
             }
         }
         _ => println!("Peers not measured (benches/master_peers.py needs fmpy, libcosimpy, fmu-manipulation-toolbox)"),
     }
+}
+
+/// The fmucontainer FMU that the peer script built, stepped from Rust through the master's
+/// instance wrapper (one fmi2DoStep per macro step, nothing else): the container's own cost.
+/// Measured in alternation with `ours` (five runs each), so that both see the same machine;
+/// returns the two medians.
+fn container_from_rust(
+    path: &std::path::Path,
+    steps: u64,
+    mut ours: impl FnMut(u64),
+) -> Option<(f64, f64)> {
+    let fmu = match arcc::master::fmu::Fmu::open(path) {
+        Ok(f) => f,
+        Err(e) => {
+            println!("  fmucontainer from Rust: not measured ({e})");
+            return None;
+        }
+    };
+    // Echo only fmi2Fatal messages: the container logs its configuration at status fmi2Error
+    // ("Error: Solver configure....") although nothing failed. A real failure is a non-OK
+    // status from a call below, which unwrap() turns into a failed bench.
+    let mut i = Instance::new(fmu, "chain", 4).ok()?;
+    i.setup_experiment(None, 0.0, None).ok()?;
+    i.enter_initialization_mode().ok()?;
+    i.exit_initialization_mode().ok()?;
+    let mut n_done = 0u64;
+    let mut container = |n: u64| {
+        for _ in 0..n {
+            i.do_step(n_done as f64 * H_S, H_S).unwrap();
+            n_done += 1;
+        }
+    };
+    container(steps / 10);
+    ours(steps / 10);
+    let (mut a, mut b) = (Vec::new(), Vec::new());
+    for _ in 0..5 {
+        let t = Instant::now();
+        container(steps);
+        a.push(1e9 * t.elapsed().as_secs_f64() / steps as f64);
+        let t = Instant::now();
+        ours(steps);
+        b.push(1e9 * t.elapsed().as_secs_f64() / steps as f64);
+    }
+    Some((median(a), median(b)))
 }

@@ -1,7 +1,9 @@
 """Peers of the master's benchmark (run by benches/master.rs): the same four-FMU chain
 (integrator -> gain -> gain -> integrator, our test FMUs) stepped by an fmpy FMU2Slave loop,
 by libcosim pinned to one core, and as an fmu-manipulation-toolbox fmucontainer FMU.
-Prints one JSON object: nanoseconds per macro step for each peer that ran."""
+Prints one JSON object: nanoseconds per macro step for each peer that ran.
+
+Usage: master_peers.py FMU_DIR [STEPS [CONTAINER_COPY.fmu]]"""
 import json
 import os
 import pathlib
@@ -89,6 +91,9 @@ def container(d, fmus, steps):
     subprocess.run([str(exe), "-container", f"{ssp.name}:{H}", "-fmu-directory", str(d)], cwd=d,
                    check=True, capture_output=True)
     fmu = d / "chain.fmu"
+    if len(sys.argv) > 3:
+        # Kept for the Rust side, which steps the same container with no Python in between.
+        shutil.copy(fmu, sys.argv[3])
     md = read_model_description(str(fmu), validate=False)
     s = FMU2Slave(guid=md.guid, unzipDirectory=extract(str(fmu)), modelIdentifier=md.coSimulation.modelIdentifier,
                   instanceName="chain")

@@ -2,7 +2,7 @@
 
 mod master_support;
 
-use arcc::master::results::{Csv, Table};
+use arcc::master::results::{Csv, NoRows, Table};
 use arcc::master::{self, Algorithm, Options, Wiring};
 use master_support::*;
 
@@ -135,6 +135,65 @@ fn regress_discard_is_retried_with_smaller_steps() {
     assert!((last[0] - 1.0).abs() < 1e-12);
     assert!((last[col(&t, "f.x")] - 1.0).abs() < 1e-12);
     assert_eq!(last[col(&t, "f.steps")], 40.0);
+}
+
+/// An FMU that ends the simulation inside a step (fmi2Discard, then fmi2Terminated with
+/// fmi2LastSuccessfulTime 0.35 s) stops the run at the start of that step, with a reason that
+/// names the FMU and the time it reached, and no error.
+#[test]
+fn discard_with_terminated_ends_the_run_at_the_last_common_point() {
+    let d = scratch("terminated");
+    let ssd = write_ssd(
+        &d,
+        &[Comp("f", fmu("mt_faulty"), &[("terminate_time_s", 0.35)])],
+        &[],
+        1.0,
+        0.1,
+    );
+    let (s, t) = run_table(&ssd, &Options::default());
+    assert!(
+        s.stop_reason
+            .contains("f ended the simulation (fmi2Terminated)"),
+        "{}",
+        s.stop_reason
+    );
+    assert!(
+        s.stop_reason.contains("it reached t = 0.35 s"),
+        "{}",
+        s.stop_reason
+    );
+    assert!((s.end_time_s - 0.3).abs() < 1e-12, "{}", s.end_time_s);
+    assert_eq!(
+        s.rejections, 1,
+        "no retry once the FMU says it has terminated"
+    );
+    let last = t.rows.last().unwrap();
+    assert!((last[0] - 0.3).abs() < 1e-12);
+    assert!((last[col(&t, "f.x")] - 0.3).abs() < 1e-12);
+}
+
+/// A Discard that cannot be retried (rollback off) is an error that says how far the FMU got.
+#[test]
+fn unretriable_discard_names_the_last_successful_time() {
+    let d = scratch("discard-no-rollback");
+    let ssd = write_ssd(
+        &d,
+        &[Comp("f", fmu("mt_faulty"), &[("max_step_s", 0.03)])],
+        &[],
+        1.0,
+        0.1,
+    );
+    let w = Wiring::load(&ssd, &[]).unwrap();
+    let opts = Options {
+        rollback: false,
+        ..Options::default()
+    };
+    let err = master::run(&w, &opts, &mut NoRows).unwrap_err().to_string();
+    assert!(
+        err.contains("f returned fmi2Discard (it reached t = 0 s"),
+        "{err}"
+    );
+    assert!(err.contains("cannot be retried"), "{err}");
 }
 
 /// fmi2Error at t = 0.5 s stops the run with the FMU's message, and the CSV keeps every row

@@ -34,6 +34,10 @@ unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
 }
 
 /// Runs `body` on the instance behind `c` with every check and containment in place.
+///
+/// This is the hot path of every FMI call: the null and call-sequence checks, then the body
+/// inside [`guarded`]. Messages are formatted only on the cold paths.
+#[inline(always)]
 unsafe fn with<M: Model>(
     c: fmi2Component,
     call: Call,
@@ -43,33 +47,57 @@ unsafe fn with<M: Model>(
         return fmi2Error;
     }
     let inst = c as *mut Instance<M>;
-    if (*inst).state == State::Fatal {
-        (*inst).logger.log(
+    if !call.is_allowed_in((*inst).state) {
+        return refused(&mut *inst, call);
+    }
+    match guarded(|| body(&mut *inst)) {
+        Ok(Ok(s)) => s,
+        other => failed(&mut *inst, call, other),
+    }
+}
+
+/// A call made in a state where it is not allowed (fmi2Fatal included).
+#[cold]
+#[inline(never)]
+fn refused<M: Model>(inst: &mut Instance<M>, call: Call) -> fmi2Status {
+    if inst.state == State::Fatal {
+        inst.logger.log(
             fmi2Error,
             &format!("{} called after fmi2Fatal", call.name()),
         );
         return fmi2Error;
     }
-    if let Err((s, m)) = (*inst).check(call) {
-        (*inst).logger.log(s, &m);
-        (*inst).state = State::Error;
-        return s;
-    }
-    match guarded(|| body(&mut *inst)) {
+    let Err((s, m)) = inst.check(call) else {
+        unreachable!("refused() is only called for a call that is not allowed")
+    };
+    inst.logger.log(s, &m);
+    inst.state = State::Error;
+    s
+}
+
+/// A body that failed (a non-OK status with its message) or panicked.
+#[cold]
+#[inline(never)]
+fn failed<M: Model>(
+    inst: &mut Instance<M>,
+    call: Call,
+    outcome: Result<Result<fmi2Status, Failure>, String>,
+) -> fmi2Status {
+    match outcome {
         Ok(Ok(s)) => s,
         Ok(Err((s, m))) => {
-            (*inst).logger.log(s, &m);
+            inst.logger.log(s, &m);
             if s == fmi2Error {
-                (*inst).state = State::Error;
+                inst.state = State::Error;
             }
             s
         }
         Err(panic) => {
-            (*inst).logger.log(
+            inst.logger.log(
                 fmi2Fatal,
                 &format!("internal error in {}: {panic}", call.name()),
             );
-            (*inst).state = State::Fatal;
+            inst.state = State::Fatal;
             fmi2Fatal
         }
     }
@@ -205,13 +233,14 @@ pub unsafe fn reset<M: Model>(c: fmi2Component) -> fmi2Status {
 }
 
 /// fmi2GetReal / fmi2GetInteger / fmi2GetBoolean, by type.
+#[inline(always)]
 pub unsafe fn get<M: Model, T>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     n: usize,
     out: *mut T,
     ty: VarType,
-    convert: fn(f64) -> T,
+    convert: impl Fn(f64) -> T,
 ) -> fmi2Status {
     with::<M>(c, Call::Get, |i| {
         let vrs = slice(vr, n).ok_or_else(|| bad_args("vr"))?;
@@ -224,13 +253,14 @@ pub unsafe fn get<M: Model, T>(
 }
 
 /// fmi2SetReal / fmi2SetInteger / fmi2SetBoolean, by type.
+#[inline(always)]
 pub unsafe fn set<M: Model, T: Copy>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     n: usize,
     value: *const T,
     ty: VarType,
-    convert: fn(T) -> f64,
+    convert: impl Fn(T) -> f64,
 ) -> fmi2Status {
     with::<M>(c, Call::Set, |i| {
         let vrs = slice(vr, n).ok_or_else(|| bad_args("vr"))?;
@@ -263,6 +293,7 @@ pub unsafe fn strings<M: Model>(
 }
 
 /// fmi2DoStep.
+#[inline(always)]
 pub unsafe fn do_step<M: Model>(
     c: fmi2Component,
     t: fmi2Real,

@@ -284,7 +284,8 @@ macro_rules! export_fmi2 {
                 v: *mut fmi2Real,
             ) -> fmi2Status {
                 x::status::<M, fmi2Real>(c, k, v, |i, k| {
-                    (k == fmi2LastSuccessfulTime).then(|| i.time_s())
+                    (k == fmi2LastSuccessfulTime)
+                        .then(|| i.model().last_successful_time_s().unwrap_or(i.time_s()))
                 })
             }
             #[no_mangle]
@@ -301,8 +302,8 @@ macro_rules! export_fmi2 {
                 k: fmi2StatusKind,
                 v: *mut fmi2Boolean,
             ) -> fmi2Status {
-                x::status::<M, fmi2Boolean>(c, k, v, |_, k| {
-                    (k == fmi2Terminated).then_some(fmi2False)
+                x::status::<M, fmi2Boolean>(c, k, v, |i, k| {
+                    (k == fmi2Terminated).then(|| i.model().terminated() as fmi2Boolean)
                 })
             }
             #[no_mangle]

@@ -4,7 +4,7 @@ use super::ffi::*;
 use super::logger::{Logger, LOG_CATEGORIES};
 use super::model::{Model, ModelError};
 use super::state_machine::{Call, State};
-use super::variables::{SetPhase, Values, VarType};
+use super::variables::{SetPhase, Values, VarType, Variable};
 use serde::{Deserialize, Serialize};
 
 /// An instance of model `M` behind an `fmi2Component`.
@@ -68,6 +68,11 @@ impl<M: Model> Instance<M> {
     /// The time of the last successful communication point.
     pub fn time_s(&self) -> f64 {
         self.core.time_s
+    }
+
+    /// The model (for status queries).
+    pub fn model(&self) -> &M {
+        &self.core.model
     }
 
     /// Read-only access to the values (for tests and tools).
@@ -158,26 +163,35 @@ impl<M: Model> Instance<M> {
         self.outputs_dirty = true;
     }
 
+    #[inline(always)]
     fn lookup(&self, vr: fmi2ValueReference, ty: VarType) -> Result<usize, Failure> {
-        let table = M::variables();
         let i = vr as usize;
-        let Some(v) = table.get(i) else {
-            return Err(err(format!(
+        match M::variables().get(i) {
+            Some(v) if v.var_type == ty => Ok(i),
+            _ => Err(Self::bad_reference(vr, ty)),
+        }
+    }
+
+    /// Why `vr` is not a variable of type `ty`.
+    #[cold]
+    #[inline(never)]
+    fn bad_reference(vr: fmi2ValueReference, ty: VarType) -> Failure {
+        let table = M::variables();
+        match table.get(vr as usize) {
+            None => err(format!(
                 "unknown value reference {vr} ({} has {} variables)",
                 M::MODEL_IDENTIFIER,
                 table.len()
-            )));
-        };
-        if v.var_type != ty {
-            return Err(err(format!(
+            )),
+            Some(v) => err(format!(
                 "value reference {vr} (`{}`) is a {:?}, not a {ty:?}",
                 v.name, v.var_type
-            )));
+            )),
         }
-        Ok(i)
     }
 
     /// fmi2Get{Real,Integer,Boolean}: `out[k]` receives the value of `vrs[k]` as f64.
+    #[inline(always)]
     pub fn get(
         &mut self,
         vrs: &[fmi2ValueReference],
@@ -195,6 +209,7 @@ impl<M: Model> Instance<M> {
     }
 
     /// fmi2Set{Real,Integer,Boolean}: checks every value first, then applies them all.
+    #[inline(always)]
     pub fn set(
         &mut self,
         vrs: &[fmi2ValueReference],
@@ -210,29 +225,10 @@ impl<M: Model> Instance<M> {
         for (k, &vr) in vrs.iter().enumerate() {
             let i = self.lookup(vr, ty)?;
             let var = &table[i];
-            if !var.settable(phase) {
-                return Err(err(format!(
-                    "`{}` ({:?}, {:?}) cannot be set in state {:?}",
-                    var.name, var.causality, var.variability, self.state
-                )));
-            }
             let x = value(k);
-            if !x.is_finite() {
-                return Err(err(format!(
-                    "`{}` was set to {x}, not a finite number",
-                    var.name
-                )));
-            }
-            let below = var.min.is_some_and(|m| x < m);
-            let above = var.max.is_some_and(|m| x > m);
-            if below || above {
-                return Err(err(format!(
-                    "`{}` = {x} is outside its range [{}, {}] {}",
-                    var.name,
-                    var.min.map_or("-inf".into(), |m| m.to_string()),
-                    var.max.map_or("inf".into(), |m| m.to_string()),
-                    var.unit
-                )));
+            let in_range = var.min.map_or(true, |m| x >= m) && var.max.map_or(true, |m| x <= m);
+            if !(var.settable(phase) && x.is_finite() && in_range) {
+                return Err(self.bad_value(var, x));
             }
         }
         for (k, &vr) in vrs.iter().enumerate() {
@@ -242,24 +238,48 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
+    /// Why `x` cannot be given to `var` now.
+    #[cold]
+    #[inline(never)]
+    fn bad_value(&self, var: &Variable, x: f64) -> Failure {
+        let phase = match self.state {
+            State::Instantiated => SetPhase::Instantiated,
+            State::InitializationMode => SetPhase::Initialization,
+            _ => SetPhase::Stepping,
+        };
+        if !var.settable(phase) {
+            return err(format!(
+                "`{}` ({:?}, {:?}) cannot be set in state {:?}",
+                var.name, var.causality, var.variability, self.state
+            ));
+        }
+        if !x.is_finite() {
+            return err(format!(
+                "`{}` was set to {x}, not a finite number",
+                var.name
+            ));
+        }
+        err(format!(
+            "`{}` = {x} is outside its range [{}, {}] {}",
+            var.name,
+            var.min.map_or("-inf".into(), |m| m.to_string()),
+            var.max.map_or("inf".into(), |m| m.to_string()),
+            var.unit
+        ))
+    }
+
     /// fmi2DoStep.
+    #[inline(always)]
     pub fn do_step(&mut self, t: f64, h: f64) -> Result<(), Failure> {
-        if !(h > 0.0 && h.is_finite() && t.is_finite()) {
-            return Err(err(format!(
-                "fmi2DoStep needs a finite time and a positive step, got t = {t} s, h = {h} s"
-            )));
+        // Comparisons rather than is_finite(): NaN fails them all, and they compile to a few
+        // instructions on this path that every step takes.
+        if !(h > 0.0 && h < f64::INFINITY && t.abs() < f64::INFINITY) {
+            return Err(Self::bad_step(t, h));
         }
         let c = &mut self.core;
         let tol = 1e-9 * c.time_s.abs().max(1.0);
         if (t - c.time_s).abs() > tol {
-            self.logger.log(
-                fmi2Warning,
-                &format!(
-                    "fmi2DoStep at t = {t} s, but the last communication point was {} s; \
-                     continuing from the given time",
-                    c.time_s
-                ),
-            );
+            Self::time_jump(&self.logger, t, c.time_s);
         }
         match c.model.do_step(&c.values, t, h) {
             Ok(()) => {
@@ -268,14 +288,42 @@ impl<M: Model> Instance<M> {
                 self.outputs_dirty = true;
                 Ok(())
             }
-            Err(ModelError::Discard(m)) => {
+            Err(e) => Err(self.step_failed(e, t, h)),
+        }
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn bad_step(t: f64, h: f64) -> Failure {
+        err(format!(
+            "fmi2DoStep needs a finite time and a positive step, got t = {t} s, h = {h} s"
+        ))
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn time_jump(logger: &Logger, t: f64, last_s: f64) {
+        logger.log(
+            fmi2Warning,
+            &format!(
+                "fmi2DoStep at t = {t} s, but the last communication point was {last_s} s; \
+                 continuing from the given time"
+            ),
+        );
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn step_failed(&mut self, e: ModelError, t: f64, h: f64) -> Failure {
+        match e {
+            ModelError::Discard(m) => {
                 self.state = State::StepFailed;
-                Err((
+                (
                     fmi2Discard,
                     format!("step from t = {t} s over h = {h} s discarded: {m}"),
-                ))
+                )
             }
-            Err(ModelError::Error(m)) => Err(err(format!("step at t = {t} s failed: {m}"))),
+            ModelError::Error(m) => err(format!("step at t = {t} s failed: {m}")),
         }
     }
 

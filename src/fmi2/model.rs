@@ -45,4 +45,17 @@ pub trait Model: Clone + Serialize + DeserializeOwned + Send + 'static {
 
     /// Advances the state from `time_s` over `step_s`, with the inputs held in `values`.
     fn do_step(&mut self, values: &Values, time_s: f64, step_s: f64) -> Result<(), ModelError>;
+
+    /// True once the model wants the simulation to end (answered to
+    /// `fmi2GetBooleanStatus(fmi2Terminated)`, which a master asks after fmi2Discard).
+    fn terminated(&self) -> bool {
+        false
+    }
+
+    /// After a step that returned [`ModelError::Discard`] part of the way through, the time
+    /// the model reached (answered to `fmi2GetRealStatus(fmi2LastSuccessfulTime)`). `None`
+    /// means the last communication point, which is the answer otherwise.
+    fn last_successful_time_s(&self) -> Option<f64> {
+        None
+    }
 }

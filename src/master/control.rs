@@ -144,13 +144,20 @@ fn run_inner(
     Ok(s)
 }
 
-/// Handles a Discard from component `c`: Ok(Some(reason)) when the FMU ended the simulation,
-/// Ok(None) after restoring for a retry.
+/// Handles a Discard from component `c` (FMI 2.0.4, section 4.2.3): Ok(Some(reason)) when
+/// the FMU ended the simulation (fmi2Terminated), Ok(None) after restoring for a retry, and
+/// an error naming the FMU and how far it got (fmi2LastSuccessfulTime) when the step cannot
+/// be retried.
 fn on_discard(sim: &mut Simulation<'_>, c: usize, t_s: f64) -> Result<Option<String>> {
     sim.summary.rejections += 1;
+    let reached = sim.inst[c]
+        .last_successful_time()
+        .map(|t| format!(" (it reached t = {t} s, its fmi2LastSuccessfulTime)"))
+        .unwrap_or_default();
     if sim.inst[c].terminated() {
         return Ok(Some(format!(
-            "{} ended the simulation (fmi2Terminated)",
+            "{} ended the simulation (fmi2Terminated) in the step from t = {t_s} s{reached}; \
+             the results end at that step's start, the last point where every FMU agrees",
             sim.inst[c].name
         )));
     }
@@ -162,8 +169,8 @@ fn on_discard(sim: &mut Simulation<'_>, c: usize, t_s: f64) -> Result<Option<Str
         return Err(MasterError::StepFailed {
             time_s: t_s,
             reason: format!(
-                "{} returned fmi2Discard, and a smaller step is not possible: not every FMU can \
-                 handle a variable communication step size{}",
+                "{} returned fmi2Discard{reached}, and a smaller step is not possible: not every \
+                 FMU can handle a variable communication step size{}",
                 sim.inst[c].name,
                 sim.inst[c].log_tail()
             ),
@@ -173,7 +180,8 @@ fn on_discard(sim: &mut Simulation<'_>, c: usize, t_s: f64) -> Result<Option<Str
         return Err(MasterError::StepFailed {
             time_s: t_s,
             reason: format!(
-                "{} returned fmi2Discard and not every FMU can restore its state, so the step cannot be retried{}",
+                "{} returned fmi2Discard{reached} and not every FMU can restore its state, so the \
+                 step cannot be retried{}",
                 sim.inst[c].name,
                 sim.inst[c].log_tail()
             ),

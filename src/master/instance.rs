@@ -103,8 +103,18 @@ impl Instance {
     }
 
     /// Turns a status into a result: Discard is an [`Outcome`], Error and Fatal are errors.
-    #[inline]
+    #[inline(always)]
     fn check(&mut self, call: &'static str, s: fmi2Status) -> Result<Outcome> {
+        if s == fmi2OK || s == fmi2Warning {
+            Ok(Outcome::Ok)
+        } else {
+            self.check_slow(call, s)
+        }
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn check_slow(&mut self, call: &'static str, s: fmi2Status) -> Result<Outcome> {
         match s {
             fmi2OK | fmi2Warning => Ok(Outcome::Ok),
             fmi2Discard => Ok(Outcome::Discard),
@@ -125,9 +135,19 @@ impl Instance {
     }
 
     /// A call that must not discard.
-    #[inline]
+    #[inline(always)]
     fn strict(&mut self, call: &'static str, s: fmi2Status) -> Result<()> {
-        match self.check(call, s)? {
+        if s == fmi2OK || s == fmi2Warning {
+            Ok(())
+        } else {
+            self.strict_slow(call, s)
+        }
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn strict_slow(&mut self, call: &'static str, s: fmi2Status) -> Result<()> {
+        match self.check_slow(call, s)? {
             Outcome::Ok => Ok(()),
             Outcome::Discard => Err(MasterError::Fmu {
                 component: self.name.clone(),
@@ -182,7 +202,7 @@ impl Instance {
     }
 
     /// fmi2GetReal into `out` (same length as `vr`).
-    #[inline]
+    #[inline(always)]
     pub fn get_real(&mut self, vr: &[u32], out: &mut [f64]) -> Result<()> {
         debug_assert_eq!(vr.len(), out.len());
         if vr.is_empty() {
@@ -196,7 +216,7 @@ impl Instance {
     }
 
     /// fmi2SetReal.
-    #[inline]
+    #[inline(always)]
     pub fn set_real(&mut self, vr: &[u32], values: &[f64]) -> Result<()> {
         if vr.is_empty() {
             return Ok(());
@@ -257,7 +277,7 @@ impl Instance {
     }
 
     /// fmi2DoStep; Discard is returned as an outcome.
-    #[inline]
+    #[inline(always)]
     pub fn do_step(&mut self, t_s: f64, h_s: f64) -> Result<Outcome> {
         self.time_s = t_s;
         // SAFETY: a live instance.
@@ -273,6 +293,17 @@ impl Instance {
             (self.fmu.library.get_boolean_status)(self.component, fmi2Terminated, &mut b)
         };
         s == fmi2OK && b != fmi2False
+    }
+
+    /// fmi2GetRealStatus(fmi2LastSuccessfulTime): how far a discarded step got, when the FMU
+    /// says (the standard allows the call after fmi2DoStep returned fmi2Discard).
+    pub fn last_successful_time(&mut self) -> Option<f64> {
+        let mut t: fmi2Real = f64::NAN;
+        // SAFETY: a live instance; `t` is a valid out pointer.
+        let s = unsafe {
+            (self.fmu.library.get_real_status)(self.component, fmi2LastSuccessfulTime, &mut t)
+        };
+        (s == fmi2OK && t.is_finite()).then_some(t)
     }
 
     /// True when the instance can save and restore its state.

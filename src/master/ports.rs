@@ -35,6 +35,8 @@ pub struct ComponentPorts {
     real_out: Outputs<f64>,
     int_out: Outputs<i32>,
     bool_out: Outputs<i32>,
+    /// True when the component has Integer or Boolean ports (the rarer, slower path).
+    other: bool,
 }
 
 /// All slots and ports of a system.
@@ -93,6 +95,12 @@ impl Ports {
                 VarKind::String => {}
             }
         }
+        for c in &mut p.comps {
+            c.other = !(c.int_in.vr.is_empty()
+                && c.bool_in.vr.is_empty()
+                && c.int_out.vr.is_empty()
+                && c.bool_out.vr.is_empty());
+        }
         p
     }
 
@@ -103,18 +111,33 @@ impl Ports {
     }
 
     /// Computes component `c`'s inputs from their sources into their slots and sets them.
-    #[inline]
+    #[inline(always)]
     pub fn set_inputs(&mut self, c: usize, inst: &mut Instance) -> Result<()> {
         let p = &mut self.comps[c];
         let v = &mut self.values;
-        p.real_in.compute(v, |x| x);
-        p.int_in.compute(v, |x| x.round());
-        p.bool_in.compute(v, |x| if x != 0.0 { 1.0 } else { 0.0 });
-        self.push_inputs(c, inst)
+        if !p.real_in.vr.is_empty() {
+            for ((b, &s), &(src, f, o)) in p
+                .real_in
+                .buf
+                .iter_mut()
+                .zip(&p.real_in.slot)
+                .zip(&p.real_in.src)
+            {
+                let x = f * v[src] + o;
+                v[s] = x;
+                *b = x;
+            }
+            inst.set_real(&p.real_in.vr, &p.real_in.buf)?;
+        }
+        if p.other {
+            p.int_in.compute(v, |x| x.round());
+            p.bool_in.compute(v, |x| if x != 0.0 { 1.0 } else { 0.0 });
+            self.push_other_inputs(c, inst)?;
+        }
+        Ok(())
     }
 
     /// Sets component `c`'s inputs from their slots as they are (used by loop iteration).
-    #[inline]
     pub fn push_inputs(&mut self, c: usize, inst: &mut Instance) -> Result<()> {
         let p = &mut self.comps[c];
         let v = &self.values;
@@ -124,6 +147,13 @@ impl Ports {
             }
             inst.set_real(&p.real_in.vr, &p.real_in.buf)?;
         }
+        self.push_other_inputs(c, inst)
+    }
+
+    /// Sets component `c`'s Integer and Boolean inputs from their slots.
+    fn push_other_inputs(&mut self, c: usize, inst: &mut Instance) -> Result<()> {
+        let p = &mut self.comps[c];
+        let v = &self.values;
         if !p.int_in.vr.is_empty() {
             for (b, &s) in p.int_in.buf.iter_mut().zip(&p.int_in.slot) {
                 *b = v[s] as i32;
@@ -140,7 +170,7 @@ impl Ports {
     }
 
     /// Reads component `c`'s outputs into their slots.
-    #[inline]
+    #[inline(always)]
     pub fn get_outputs(&mut self, c: usize, inst: &mut Instance) -> Result<()> {
         let p = &mut self.comps[c];
         let v = &mut self.values;
@@ -150,6 +180,16 @@ impl Ports {
                 v[s] = b;
             }
         }
+        if p.other {
+            self.get_other_outputs(c, inst)?;
+        }
+        Ok(())
+    }
+
+    /// Reads component `c`'s Integer and Boolean outputs into their slots.
+    fn get_other_outputs(&mut self, c: usize, inst: &mut Instance) -> Result<()> {
+        let p = &mut self.comps[c];
+        let v = &mut self.values;
         if !p.int_out.vr.is_empty() {
             inst.get_integer(&p.int_out.vr, &mut p.int_out.buf)?;
             for (&b, &s) in p.int_out.buf.iter().zip(&p.int_out.slot) {

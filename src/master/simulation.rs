@@ -115,21 +115,20 @@ impl<'w> Simulation<'w> {
         })
     }
 
-    #[inline]
+    /// Runs `f` on component `c`, adding its wall time to the profile when profiling. One
+    /// call site for `f`, so that the step's closure is inlined into the loop.
+    #[inline(always)]
     fn timed<T>(
         &mut self,
         c: usize,
         f: impl FnOnce(&mut Ports, &mut Instance) -> Result<T>,
     ) -> Result<T> {
-        match &mut self.fmu_time {
-            None => f(&mut self.ports, &mut self.inst[c]),
-            Some(acc) => {
-                let t0 = Instant::now();
-                let r = f(&mut self.ports, &mut self.inst[c]);
-                acc[c] += t0.elapsed();
-                r
-            }
+        let t0 = self.fmu_time.is_some().then(Instant::now);
+        let r = f(&mut self.ports, &mut self.inst[c]);
+        if let (Some(t0), Some(acc)) = (t0, &mut self.fmu_time) {
+            acc[c] += t0.elapsed();
         }
+        r
     }
 
     fn apply(inst: &mut Instance, w: &Wiring, r: VarRef, v: &Value) -> Result<()> {
@@ -187,6 +186,15 @@ impl<'w> Simulation<'w> {
 
     /// Propagation over the full plan, or over what a Gauss-Seidel sweep left stale.
     fn propagate_blocks(&mut self, t_s: f64, after_gs: bool) -> Result<()> {
+        let nothing_to_do = if after_gs {
+            self.plan.propagation_after_gs.is_empty()
+        } else {
+            self.plan.propagation.is_empty()
+        };
+        if nothing_to_do {
+            // The common case of a chain: no reference-count traffic on the plan per step.
+            return Ok(());
+        }
         let plan = self.plan.clone();
         let blocks = if after_gs {
             &plan.propagation_after_gs
@@ -245,20 +253,32 @@ impl<'w> Simulation<'w> {
                 for c in 0..n {
                     self.timed(c, |p, i| p.set_inputs(c, i))?;
                 }
-                let outcomes: Vec<Result<Outcome>> = if self.parallel {
-                    self.inst
+                let mut discarded = None;
+                if self.parallel {
+                    let outcomes: Vec<Result<Outcome>> = self
+                        .inst
                         .par_iter_mut()
                         .map(|i| i.do_step(t_s, h_s))
-                        .collect()
+                        .collect();
+                    for (c, o) in outcomes.into_iter().enumerate() {
+                        if o? == Outcome::Discard && discarded.is_none() {
+                            discarded = Some(c);
+                        }
+                    }
                 } else {
-                    (0..n)
-                        .map(|c| self.timed(c, |_, i| i.do_step(t_s, h_s)))
-                        .collect()
-                };
-                let mut discarded = None;
-                for (c, o) in outcomes.into_iter().enumerate() {
-                    if o? == Outcome::Discard && discarded.is_none() {
-                        discarded = Some(c);
+                    // Every FMU steps even after one discards, as on threads (no allocation).
+                    let mut first_error = None;
+                    for c in 0..n {
+                        match self.timed(c, |_, i| i.do_step(t_s, h_s)) {
+                            Ok(Outcome::Discard) if discarded.is_none() => discarded = Some(c),
+                            Ok(_) => {}
+                            Err(e) => {
+                                first_error.get_or_insert(e);
+                            }
+                        }
+                    }
+                    if let Some(e) = first_error {
+                        return Err(e);
                     }
                 }
                 if let Some(c) = discarded {

@@ -105,4 +105,5 @@ def test_discard_rollback_completes(tmp_path):
     # Without rollback the same Discard ends the run with a clear message.
     p = run_arcc("run", ssd, "--out", out, "--no-rollback", check=False)
     assert p.returncode == 1
-    assert "f returned fmi2Discard and not every FMU can restore its state" in p.stderr
+    assert "f returned fmi2Discard (it reached t = 0 s, its fmi2LastSuccessfulTime)" in p.stderr
+    assert "not every FMU can restore its state" in p.stderr
