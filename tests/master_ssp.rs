@@ -106,3 +106,139 @@ fn val_unit_factor_and_offset_convert() {
     // 25 degC = 298.15 K = 298150 mK; b has k = 1, b = 0, so b.y = b.u. Rounding: 1e-9.
     assert!((t.rows[0][y] - 298_150.0).abs() < 1e-9, "{}", t.rows[0][y]);
 }
+
+/// The four-FMU chain written flat, and the same chain with the two gains inside a nested
+/// system `sub` (connections through its connectors `in` and `out`, `g1.k` bound on the
+/// nested system, a LinearTransformation on each of the two hops into `g1` that composes to
+/// factor 1, offset 0): the nested system is flattened to the same components and
+/// connections, so the results are bit-identical, under the names `sub.g1`, `sub.g2`.
+#[test]
+fn val_nested_system_flattens_to_the_flat_chain() {
+    let d = scratch("nested");
+    let (int, gain) = (fmu("mt_integrator"), fmu("mt_gain"));
+    std::fs::create_dir_all(d.join("flat")).unwrap();
+    let flat = write_ssd(
+        &d.join("flat"),
+        &[
+            Comp("i1", int.clone(), &[]),
+            Comp("g1", gain.clone(), &[("k", 0.5)]),
+            Comp("g2", gain.clone(), &[("k", 2.0)]),
+            Comp("i2", int.clone(), &[]),
+        ],
+        &[("i1.x", "g1.u"), ("g1.y", "g2.u"), ("g2.y", "i2.u")],
+        1.0,
+        0.01,
+    );
+    let nested = format!(
+        r#"<?xml version="1.0" encoding="UTF-8"?>
+<ssd:SystemStructureDescription xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription" xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon" xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues" version="1.0" name="nested">
+  <ssd:System name="root">
+    <ssd:Elements>
+      <ssd:Component name="i1" source="{int}"/>
+      <ssd:System name="sub">
+        <ssd:Connectors>
+          <ssd:Connector name="in" kind="input"><ssc:Real/></ssd:Connector>
+          <ssd:Connector name="out" kind="output"><ssc:Real/></ssd:Connector>
+        </ssd:Connectors>
+        <ssd:Elements>
+          <ssd:Component name="g1" source="{gain}"/>
+          <ssd:Component name="g2" source="{gain}">
+            <ssd:ParameterBindings><ssd:ParameterBinding><ssd:ParameterValues><ssv:ParameterSet version="1.0" name="g2"><ssv:Parameters>
+              <ssv:Parameter name="k"><ssv:Real value="2"/></ssv:Parameter>
+            </ssv:Parameters></ssv:ParameterSet></ssd:ParameterValues></ssd:ParameterBinding></ssd:ParameterBindings>
+          </ssd:Component>
+        </ssd:Elements>
+        <ssd:Connections>
+          <ssd:Connection startConnector="in" endElement="g1" endConnector="u">
+            <ssc:LinearTransformation factor="4" offset="-2"/>
+          </ssd:Connection>
+          <ssd:Connection startElement="g1" startConnector="y" endElement="g2" endConnector="u"/>
+          <ssd:Connection startElement="g2" startConnector="y" endConnector="out"/>
+        </ssd:Connections>
+        <ssd:ParameterBindings><ssd:ParameterBinding><ssd:ParameterValues><ssv:ParameterSet version="1.0" name="sub"><ssv:Parameters>
+          <ssv:Parameter name="g1.k"><ssv:Real value="0.5"/></ssv:Parameter>
+        </ssv:Parameters></ssv:ParameterSet></ssd:ParameterValues></ssd:ParameterBinding></ssd:ParameterBindings>
+      </ssd:System>
+      <ssd:Component name="i2" source="{int}"/>
+    </ssd:Elements>
+    <ssd:Connections>
+      <ssd:Connection startElement="i1" startConnector="x" endElement="sub" endConnector="in">
+        <ssc:LinearTransformation factor="0.25" offset="0.5"/>
+      </ssd:Connection>
+      <ssd:Connection startElement="sub" startConnector="out" endElement="i2" endConnector="u"/>
+    </ssd:Connections>
+  </ssd:System>
+  <ssd:DefaultExperiment startTime="0" stopTime="1"><ssd:Annotations><ssc:Annotation type="org.arcc-cosim.master"><Master stepSize="0.01"/></ssc:Annotation></ssd:Annotations></ssd:DefaultExperiment>
+</ssd:SystemStructureDescription>
+"#,
+        int = int.display(),
+        gain = gain.display()
+    );
+    let nested_path = d.join("nested.ssd");
+    std::fs::write(&nested_path, nested).unwrap();
+
+    let wf = Wiring::load(&flat, &["i1.u=1".into()]).unwrap();
+    let wn = Wiring::load(&nested_path, &["i1.u=1".into()]).unwrap();
+    let names: Vec<&str> = wn.components.iter().map(|c| c.name.as_str()).collect();
+    assert_eq!(names, ["i1", "sub.g1", "sub.g2", "i2"]);
+    let c = &wn.ssp.connections;
+    assert_eq!(c.len(), 3, "{c:?}");
+    // 4 (0.25 x + 0.5) - 2 = x: the two hops compose to the identity.
+    let into_g1 = c.iter().find(|c| c.end_element == "sub.g1").unwrap();
+    assert_eq!(into_g1.start_element, "i1");
+    assert_eq!(into_g1.transformation, Some((1.0, 0.0)));
+
+    let (mut tf, mut tn) = (Table::default(), Table::default());
+    let sf = master::run(&wf, &Options::default(), &mut tf).unwrap();
+    let sn = master::run(&wn, &Options::default(), &mut tn).unwrap();
+    assert_eq!(sf.steps, 100);
+    assert_eq!(sn.steps, 100);
+    let col = |t: &Table, n: &str| t.names.iter().position(|x| x == n).unwrap();
+    for (f, n) in [("i2.x", "i2.x"), ("g2.y", "sub.g2.y"), ("g1.y", "sub.g1.y")] {
+        let (a, b) = (col(&tf, f), col(&tn, n));
+        for (rf, rn) in tf.rows.iter().zip(&tn.rows) {
+            assert_eq!(rf[a], rn[b], "{f} vs {n} at t = {}", rf[0]);
+        }
+    }
+    // And the chain did something: i2.x = sum of the Gauss-Seidel increments of x1.
+    assert!(tn.rows.last().unwrap()[col(&tn, "i2.x")] > 0.4);
+}
+
+/// Connections that run round through system connectors without reaching a component are
+/// an error that names the start and the connector.
+#[test]
+fn nested_connector_cycle_is_an_error() {
+    let d = scratch("nested-cycle");
+    let ssd = format!(
+        r#"<?xml version="1.0" encoding="UTF-8"?>
+<ssd:SystemStructureDescription xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription" xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon" version="1.0" name="cycle">
+  <ssd:System name="root">
+    <ssd:Elements>
+      <ssd:Component name="g" source="{gain}"/>
+      <ssd:System name="sub">
+        <ssd:Connections>
+          <ssd:Connection startConnector="a" endConnector="b"/>
+          <ssd:Connection startConnector="b" endConnector="a"/>
+        </ssd:Connections>
+      </ssd:System>
+    </ssd:Elements>
+    <ssd:Connections>
+      <ssd:Connection startElement="g" startConnector="y" endElement="sub" endConnector="a"/>
+    </ssd:Connections>
+  </ssd:System>
+</ssd:SystemStructureDescription>
+"#,
+        gain = fmu("mt_gain").display()
+    );
+    let p = d.join("cycle.ssd");
+    std::fs::write(&p, ssd).unwrap();
+    let Err(err) = Wiring::load(&p, &[]) else {
+        panic!("a connector cycle loaded");
+    };
+    let err = err.to_string();
+    assert!(err.contains("cycle.ssd"), "{err}");
+    assert!(
+        err.contains("the connections from g.y run in a cycle through system connector sub.a"),
+        "{err}"
+    );
+}

@@ -139,11 +139,11 @@ pub struct Summary {
 
 impl std::fmt::Display for Summary {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        writeln!(
-            f,
-            "stopped at t = {} s: {}",
-            self.end_time_s, self.stop_reason
-        )?;
+        // To the nanosecond, trailing zeros trimmed: 2893.24, not the accumulated
+        // 2893.2400000000002 (the CSV and --json keep every digit).
+        let t = format!("{:.9}", self.end_time_s);
+        let t = t.trim_end_matches('0').trim_end_matches('.');
+        writeln!(f, "stopped at t = {t} s: {}", self.stop_reason)?;
         writeln!(
             f,
             "{} steps, {} rejected, {} loop evaluations, wall time {:.3} s ({:.2} us/step)",

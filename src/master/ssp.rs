@@ -2,7 +2,9 @@
 //! and 2.0; elements are matched by local name, so both namespaces read the same). Components,
 //! connectors, connections with `LinearTransformation`, parameter bindings (inline
 //! `ssv:ParameterSet` and external `.ssv` files), units and `DefaultExperiment` with the
-//! master's own annotation.
+//! master's own annotation. Nested systems are flattened: a component `g` inside system `sub`
+//! becomes component `sub.g`, and connections through system connectors become direct
+//! component-to-component connections, their linear transformations composed.
 
 use super::description::{DefaultExperiment, UnitDefinition, VarKind};
 use super::error::{MasterError, Result};
@@ -230,88 +232,9 @@ pub fn read(path: &Path) -> Result<System> {
         settings: MasterSettings::default(),
         _unpacked: None,
     };
-    let elements = sys
-        .child("Elements")
-        .map(|e| e.children.as_slice())
-        .unwrap_or(&[]);
-    for el in elements {
-        match el.name.as_str() {
-            "Component" => {}
-            "System" => {
-                return Err(MasterError::Unsupported {
-                    path: shown.clone(),
-                    reason: format!(
-                        "nested system `{}`: only flat systems are supported",
-                        el.attr("name").unwrap_or("?")
-                    ),
-                })
-            }
-            _ => continue,
-        }
-        let name = required(&shown, el, "name")?.to_string();
-        let source = resolve(&dir, required(&shown, el, "source")?);
-        let mut connectors = Vec::new();
-        for c in el
-            .child("Connectors")
-            .map(|c| c.children.as_slice())
-            .unwrap_or(&[])
-        {
-            let ty = c
-                .children
-                .iter()
-                .find_map(|t| type_of(&t.name).map(|k| (k, t)));
-            connectors.push(Connector {
-                name: required(&shown, c, "name")?.to_string(),
-                kind: c.attr("kind").unwrap_or("").to_string(),
-                kind_of_value: ty.map(|(k, _)| k),
-                unit: ty.and_then(|(_, t)| t.attr("unit")).map(str::to_string),
-            });
-        }
-        system.components.push(Component {
-            name: name.clone(),
-            source,
-            connectors,
-        });
-        if let Some(b) = el.child("ParameterBindings") {
-            ssv::bindings(&mut system, b, Some(&name), &dir, &shown)?;
-        }
-    }
-    if let Some(b) = sys.child("ParameterBindings") {
-        ssv::bindings(&mut system, b, None, &dir, &shown)?;
-    }
-    for c in sys
-        .child("Connections")
-        .map(|c| c.children.as_slice())
-        .unwrap_or(&[])
-    {
-        if c.name != "Connection" {
-            continue;
-        }
-        let transformation = match c.child("LinearTransformation") {
-            None => None,
-            Some(t) => Some((
-                num(&shown, t, "factor")?.unwrap_or(1.0),
-                num(&shown, t, "offset")?.unwrap_or(0.0),
-            )),
-        };
-        let (Some(se), Some(ee)) = (c.attr("startElement"), c.attr("endElement")) else {
-            return Err(MasterError::Unsupported {
-                path: shown.clone(),
-                reason: format!(
-                    "connection {}->{} uses a system connector: only component-to-component connections are supported",
-                    c.attr("startConnector").unwrap_or("?"),
-                    c.attr("endConnector").unwrap_or("?")
-                ),
-            });
-        };
-        system.connections.push(Connection {
-            start_element: se.to_string(),
-            start_connector: required(&shown, c, "startConnector")?.to_string(),
-            end_element: ee.to_string(),
-            end_connector: required(&shown, c, "endConnector")?.to_string(),
-            transformation,
-        });
-    }
+    let mut raw = Vec::new();
+    read_system(&mut system, &mut raw, sys, "", &dir, &shown)?;
+    system.connections = flatten(&shown, &raw)?;
     if let Some(units) = root.child("Units") {
         for u in units.children_named("Unit") {
             let name = required(&shown, u, "name")?.to_string();
@@ -359,4 +282,178 @@ fn base_unit(path: &Path, el: Option<&Element>, unit: &str) -> Result<crate::uni
     b.factor = num(path, el, "factor")?.unwrap_or(1.0);
     b.offset = num(path, el, "offset")?.unwrap_or(0.0);
     Ok(b)
+}
+
+/// One end of a connection before flattening: a component's variable, or a system's
+/// connector (the system named by its path, `""` for the root).
+#[derive(Clone, Debug, PartialEq, Eq, Hash)]
+enum End {
+    Component(String, String),
+    System(String, String),
+}
+
+impl std::fmt::Display for End {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            End::Component(c, v) => write!(f, "{c}.{v}"),
+            End::System(s, c) if s.is_empty() => write!(f, "system connector {c}"),
+            End::System(s, c) => write!(f, "system connector {s}.{c}"),
+        }
+    }
+}
+
+/// A connection as written, with its ends resolved to flat names.
+struct RawConnection {
+    from: End,
+    to: End,
+    transformation: Option<(f64, f64)>,
+}
+
+fn join(scope: &str, name: &str) -> String {
+    if scope.is_empty() {
+        name.to_string()
+    } else {
+        format!("{scope}.{name}")
+    }
+}
+
+/// Reads the elements, bindings and connections of the system element `sys` at path
+/// `scope` into `system` (components) and `raw` (connections), recursing into nested systems.
+fn read_system(
+    system: &mut System,
+    raw: &mut Vec<RawConnection>,
+    sys: &Element,
+    scope: &str,
+    dir: &Path,
+    shown: &Path,
+) -> Result<()> {
+    let elements = sys
+        .child("Elements")
+        .map(|e| e.children.as_slice())
+        .unwrap_or(&[]);
+    let mut subsystems = Vec::new();
+    for el in elements {
+        match el.name.as_str() {
+            "Component" => {}
+            "System" => {
+                let name = required(shown, el, "name")?;
+                subsystems.push(name.to_string());
+                read_system(system, raw, el, &join(scope, name), dir, shown)?;
+                continue;
+            }
+            _ => continue,
+        }
+        let name = join(scope, required(shown, el, "name")?);
+        let source = resolve(dir, required(shown, el, "source")?);
+        let mut connectors = Vec::new();
+        for c in el
+            .child("Connectors")
+            .map(|c| c.children.as_slice())
+            .unwrap_or(&[])
+        {
+            let ty = c
+                .children
+                .iter()
+                .find_map(|t| type_of(&t.name).map(|k| (k, t)));
+            connectors.push(Connector {
+                name: required(shown, c, "name")?.to_string(),
+                kind: c.attr("kind").unwrap_or("").to_string(),
+                kind_of_value: ty.map(|(k, _)| k),
+                unit: ty.and_then(|(_, t)| t.attr("unit")).map(str::to_string),
+            });
+        }
+        system.components.push(Component {
+            name: name.clone(),
+            source,
+            connectors,
+        });
+        if let Some(b) = el.child("ParameterBindings") {
+            ssv::bindings(system, b, Some(&name), scope, dir, shown)?;
+        }
+    }
+    if let Some(b) = sys.child("ParameterBindings") {
+        ssv::bindings(system, b, None, scope, dir, shown)?;
+    }
+    for c in sys
+        .child("Connections")
+        .map(|c| c.children.as_slice())
+        .unwrap_or(&[])
+    {
+        if c.name != "Connection" {
+            continue;
+        }
+        let transformation = match c.child("LinearTransformation") {
+            None => None,
+            Some(t) => Some((
+                num(shown, t, "factor")?.unwrap_or(1.0),
+                num(shown, t, "offset")?.unwrap_or(0.0),
+            )),
+        };
+        let end = |element: Option<&str>, connector: &str| match element {
+            None => End::System(scope.to_string(), connector.to_string()),
+            Some(e) if subsystems.iter().any(|s| s == e) => {
+                End::System(join(scope, e), connector.to_string())
+            }
+            Some(e) => End::Component(join(scope, e), connector.to_string()),
+        };
+        raw.push(RawConnection {
+            from: end(
+                c.attr("startElement"),
+                required(shown, c, "startConnector")?,
+            ),
+            to: end(c.attr("endElement"), required(shown, c, "endConnector")?),
+            transformation,
+        });
+    }
+    Ok(())
+}
+
+/// `x -> f2 (f1 x + o1) + o2`: the transformation `second` applied after `first`.
+fn compose(first: Option<(f64, f64)>, second: Option<(f64, f64)>) -> Option<(f64, f64)> {
+    match (first, second) {
+        (None, t) | (t, None) => t,
+        (Some((f1, o1)), Some((f2, o2))) => Some((f2 * f1, f2 * o1 + o2)),
+    }
+}
+
+/// Follows every connection that starts at a component through the system connectors it
+/// reaches, to every component input at the far end. A path that ends at a system connector
+/// with nothing behind it (an output of the whole system, say) gives no connection.
+fn flatten(shown: &Path, raw: &[RawConnection]) -> Result<Vec<Connection>> {
+    let mut out = Vec::new();
+    for r in raw {
+        let End::Component(se, sc) = &r.from else {
+            continue;
+        };
+        let mut stack = vec![(r.to.clone(), r.transformation, vec![])];
+        while let Some((to, t, seen)) = stack.pop() {
+            match &to {
+                End::Component(ee, ec) => out.push(Connection {
+                    start_element: se.clone(),
+                    start_connector: sc.clone(),
+                    end_element: ee.clone(),
+                    end_connector: ec.clone(),
+                    transformation: t,
+                }),
+                End::System(..) => {
+                    if seen.contains(&to) {
+                        return Err(bad(
+                            shown,
+                            format!("the connections from {se}.{sc} run in a cycle through {to}"),
+                        ));
+                    }
+                    let mut seen = seen.clone();
+                    seen.push(to.clone());
+                    for next in raw.iter().filter(|n| n.from == to).rev() {
+                        stack.push((
+                            next.to.clone(),
+                            compose(t, next.transformation),
+                            seen.clone(),
+                        ));
+                    }
+                }
+            }
+        }
+    }
+    Ok(out)
 }

@@ -11,6 +11,7 @@ pub(crate) fn bindings(
     system: &mut System,
     b: &Element,
     component: Option<&str>,
+    scope: &str,
     dir: &Path,
     shown: &Path,
 ) -> Result<()> {
@@ -78,11 +79,22 @@ pub(crate) fn bindings(
             };
             let (comp, var) = match component {
                 Some(c) => (c.to_string(), full),
-                None => split_system_name(&system.components, &full)
-                    .ok_or_else(|| MasterError::System {
-                        path: origin.clone(),
-                        reason: format!("parameter `{full}` names no component of the system (expected component.variable)"),
-                    })?,
+                None => {
+                    // A binding on a nested system names its parameters relative to it.
+                    let scoped = if scope.is_empty() {
+                        full.clone()
+                    } else {
+                        format!("{scope}.{full}")
+                    };
+                    split_system_name(&system.components, &scoped).ok_or_else(|| {
+                        MasterError::System {
+                            path: origin.clone(),
+                            reason: format!(
+                                "parameter `{scoped}` names no component of the system (expected component.variable)"
+                            ),
+                        }
+                    })?
+                }
             };
             system.parameters.push(Parameter {
                 component: comp,
