@@ -55,6 +55,28 @@ def test_plot_and_stop_condition(tmp_path):
     assert svg.read_text().startswith("<svg")
 
 
+def test_fmpy_plot_result_reads_the_csv(tmp_path):
+    """fmpy.util.plot_result(result) builds its figure with create_plotly_figure and then shows it
+    or writes an image through kaleido (a headless browser, not installed here). The figure
+    builder is the part that reads our results: its traces carry the CSV's columns unchanged."""
+    from fmpy.util import create_plotly_figure
+    ssd = write_ssd(tmp_path, [("engine", master_fmu("mt_rocket")), ("body", master_fmu("mt_point_mass"))],
+                    [("engine.thrust_n", "body.force_n"), ("engine.propellant_flow_kg_s", "body.propellant_flow_kg_s")],
+                    stop=20.0, step=0.1)
+    out = tmp_path / "r.csv"
+    run_arcc("run", ssd, "--out", out)
+    r = read_csv(out)
+    names = ["body.altitude_m", "body.speed_m_s", "engine.thrust_n"]
+    fig = create_plotly_figure(r, names=names)
+    assert [t.name for t in fig.data] == names
+    for t in fig.data:
+        np.testing.assert_array_equal(np.asarray(t.x), r["time"])
+        np.testing.assert_array_equal(np.asarray(t.y), r[t.name])
+    html = tmp_path / "r.html"
+    fig.write_html(html)
+    assert "body.altitude_m" in html.read_text()
+
+
 def test_output_interval_thins_the_rows_but_keeps_the_stop_row(tmp_path):
     ssd = write_ssd(tmp_path, [("engine", master_fmu("mt_rocket")), ("body", master_fmu("mt_point_mass"))],
                     [("engine.thrust_n", "body.force_n"), ("engine.propellant_flow_kg_s", "body.propellant_flow_kg_s")],
