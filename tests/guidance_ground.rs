@@ -1,4 +1,5 @@
-//! The climb does not hand over to the constant-q phase while the wheels are on the runway.
+//! The climb does not hand over to the constant-q phase while the wheels are on the runway,
+//! and a touchdown while holding q returns to the climb.
 
 use arcc::guidance::{Guidance, GuidanceInputs, GuidanceParams, Phase};
 
@@ -40,6 +41,34 @@ fn regress_no_constant_q_on_the_runway() {
         step(&mut g, inputs(true, 300.0, 0.0));
     }
     assert_eq!(g.phase, Phase::Climb);
+    step(&mut g, inputs(false, 300.0, 20.0));
+    assert_eq!(g.phase, Phase::ConstantQ);
+}
+
+/// Airborne in the constant-q phase, the vehicle sinks back onto the runway: guidance returns
+/// to the climb (pitching up to fly off again) and re-enters constant q once airborne; the
+/// climb law's pitch command on the ground is a nose-up one.
+#[test]
+fn regress_touchdown_in_constant_q_returns_to_the_climb() {
+    let mut g = Guidance::new(GuidanceParams::default()).unwrap();
+    let h = 0.02;
+    let mut t = 0.0;
+    let mut step = |g: &mut Guidance, inp: GuidanceInputs| {
+        g.step(&inp, t, h).unwrap();
+        t += h;
+    };
+    step(&mut g, inputs(true, 0.0, 0.0));
+    step(&mut g, inputs(true, 130.0, 0.0));
+    step(&mut g, inputs(false, 160.0, 5.0));
+    step(&mut g, inputs(false, 300.0, 20.0));
+    assert_eq!(g.phase, Phase::ConstantQ);
+    step(&mut g, inputs(true, 300.0, 0.0));
+    assert_eq!(g.phase, Phase::Climb);
+    assert!(
+        g.outputs.pitch_command_rad > 0.0,
+        "{}",
+        g.outputs.pitch_command_rad
+    );
     step(&mut g, inputs(false, 300.0, 20.0));
     assert_eq!(g.phase, Phase::ConstantQ);
 }

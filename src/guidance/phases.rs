@@ -175,6 +175,11 @@ fn transition_due(g: &Guidance, inp: &GuidanceInputs) -> bool {
 /// The next phase when the current phase's exit condition holds.
 pub fn next_phase(g: &Guidance, c: &Context, inp: &GuidanceInputs) -> Option<Phase> {
     let p = &g.params;
+    // The one step back: a touchdown while holding q returns to the climb law, which flies
+    // off the runway again (holding q on the wheels would command a nose-down flight path).
+    if g.phase == Phase::ConstantQ && inp.on_ground {
+        return Some(Phase::Climb);
+    }
     let next = match g.phase {
         Phase::TakeoffRoll => inp.speed_m_s >= p.rotation_speed_m_s,
         Phase::Rotation => !inp.on_ground,
