@@ -391,3 +391,36 @@ fn val_variable_steps_converge_to_the_exponential() {
         assert!(e_tight < 1e-3, "doubling {doubling}: {e_tight}");
     }
 }
+
+/// An `.fmu` given where a system is expected runs alone, named by its file stem, with its
+/// own DefaultExperiment (mt_integrator: stop 1 s, step 0.1 s) and `--set` applied.
+#[test]
+fn val_a_single_fmu_runs_alone() {
+    let w = Wiring::load(&fmu("mt_integrator"), &["mt_integrator.u=2".into()]).unwrap();
+    assert_eq!(w.components.len(), 1);
+    let mut t = Table::default();
+    let s = master::run(&w, &Options::default(), &mut t).unwrap();
+    assert_eq!(s.stop_reason, "stop time reached");
+    assert_eq!(s.steps, 10);
+    let last = t.rows.last().unwrap();
+    assert!((last[0] - 1.0).abs() < 1e-12);
+    // x' = 2 for 1 s; ten additions of 0.2 round below 1e-12.
+    assert!((last[col(&t, "mt_integrator.x")] - 2.0).abs() < 1e-12);
+}
+
+/// A binary file given as a system is refused with a message that says what a system is.
+#[test]
+fn a_binary_file_as_a_system_is_named_and_explained() {
+    let d = scratch("binary-system");
+    let p = d.join("results.bin");
+    std::fs::write(&p, [0xffu8, 0xfe, 0x00, 0x80]).unwrap();
+    let Err(e) = Wiring::load(&p, &[]) else {
+        panic!("a binary file loaded as a system");
+    };
+    let e = e.to_string();
+    assert!(e.contains("results.bin"), "{e}");
+    assert!(
+        e.contains("not a UTF-8 text file: a system is an .ssd (XML) or an .ssp archive"),
+        "{e}"
+    );
+}

@@ -167,8 +167,39 @@ pub(crate) fn read_text(path: &Path) -> Result<String> {
     std::fs::read_to_string(path).map_err(|e| MasterError::io(path, e))
 }
 
-/// Reads the system at `path`: a `.ssp` archive or a loose `.ssd` file.
+/// The system of one FMU alone: the component is named by the file's stem, nothing is
+/// connected, and the FMU's own `DefaultExperiment` applies (`arcc run vehicle_dynamics.fmu`).
+fn single_fmu(path: &Path) -> System {
+    let name = path
+        .file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_else(|| "fmu".to_string());
+    System {
+        path: path.to_path_buf(),
+        name: name.clone(),
+        components: vec![Component {
+            name,
+            source: path.to_path_buf(),
+            connectors: Vec::new(),
+        }],
+        connections: Vec::new(),
+        parameters: Vec::new(),
+        units: Vec::new(),
+        default_experiment: DefaultExperiment::default(),
+        settings: MasterSettings::default(),
+        _unpacked: None,
+    }
+}
+
+/// Reads the system at `path`: a `.ssp` archive, a loose `.ssd` file, or one `.fmu` to run
+/// alone.
 pub fn read(path: &Path) -> Result<System> {
+    if path
+        .extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("fmu"))
+    {
+        return Ok(single_fmu(path));
+    }
     let is_archive = path
         .extension()
         .is_some_and(|e| e.eq_ignore_ascii_case("ssp"));
@@ -202,8 +233,14 @@ pub fn read(path: &Path) -> Result<System> {
         ssd.clone()
     };
     let text = std::fs::read_to_string(&ssd).map_err(|e| {
-        if is_archive {
+        if is_archive && e.kind() == std::io::ErrorKind::NotFound {
             bad(&shown, "the archive has no SystemStructure.ssd")
+        } else if e.kind() == std::io::ErrorKind::InvalidData {
+            bad(
+                &shown,
+                "not a UTF-8 text file: a system is an .ssd (XML) or an .ssp archive; \
+                 an .fmu runs alone when its name ends in .fmu",
+            )
         } else {
             MasterError::io(&ssd, e)
         }
