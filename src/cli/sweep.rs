@@ -185,6 +185,14 @@ pub fn run(a: Args) -> anyhow::Result<()> {
         record: a.report.clone(),
         ..master::Options::default()
     };
+    // Runs done out of all, on stderr (drawn only on a terminal), since a sweep of ascents
+    // takes minutes; each run's own progress bar stays off.
+    let bar = indicatif::ProgressBar::new(points.len() as u64);
+    if let Ok(style) = indicatif::ProgressStyle::with_template(
+        "{bar:40} {pos}/{len} runs, {elapsed} elapsed, eta {eta}",
+    ) {
+        bar.set_style(style);
+    }
     let rows: Vec<String> = points
         .par_iter()
         .enumerate()
@@ -236,9 +244,11 @@ pub fn run(a: Args) -> anyhow::Result<()> {
                     e.to_string().replace('"', "'").replace('\n', " ")
                 )
             });
+            bar.inc(1);
             format!("{k},{},{tail}", values.join(","))
         })
         .collect();
+    bar.finish_and_clear();
     let mut text = String::from("run,");
     text.push_str(
         &axes

@@ -67,10 +67,12 @@ fn refused<M: Model>(inst: &mut Instance<M>, call: Call) -> fmi2Status {
         );
         return fmi2Error;
     }
-    let Err((s, m)) = inst.check(call) else {
-        unreachable!("refused() is only called for a call that is not allowed")
-    };
-    inst.logger.log(s, &m);
+    // No panic can happen here, outside the guard: check() is Err for every refused call,
+    // and a stray Ok logs nothing and returns fmi2Error all the same.
+    let (s, m) = inst.check(call).err().unwrap_or((fmi2Error, String::new()));
+    if !m.is_empty() {
+        inst.logger.log(s, &m);
+    }
     inst.state = State::Error;
     s
 }
