@@ -7,16 +7,16 @@ use std::path::PathBuf;
 /// Arguments of `arcc run`.
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// The system: a `.ssd` file or an `.ssp` archive.
+    /// The system: a `.ssd` file, an `.ssp` archive, or one `.fmu` to run alone.
     pub system: PathBuf,
     /// Stop time (s); default from the system's or the first FMU's DefaultExperiment.
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub stop_time: Option<f64>,
     /// Start time (s).
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub start_time: Option<f64>,
     /// Macro step (s); the initial step with --variable-step.
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub step: Option<f64>,
     /// Coupling algorithm: gauss-seidel or jacobi.
     #[arg(long)]
@@ -25,16 +25,16 @@ pub struct Args {
     #[arg(long)]
     pub parallel: bool,
     /// Error-controlled variable macro steps with this relative tolerance.
-    #[arg(long, value_name = "TOL")]
+    #[arg(long, value_name = "TOL", allow_negative_numbers = true)]
     pub variable_step: Option<f64>,
     /// With --variable-step: estimate the error by step doubling instead of input change.
     #[arg(long)]
     pub step_doubling: bool,
     /// Smallest step (s) for variable steps.
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub min_step: Option<f64>,
     /// Largest step (s) for variable steps.
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub max_step: Option<f64>,
     /// Set a parameter or input start: component.variable=value (repeatable).
     #[arg(long = "set", value_name = "COMP.VAR=VALUE")]
@@ -49,7 +49,7 @@ pub struct Args {
     #[arg(long, default_value = "results.csv")]
     pub out: PathBuf,
     /// Write one row per this much simulated time (s), plus the last; default: every step.
-    #[arg(long, value_name = "S")]
+    #[arg(long, value_name = "S", allow_negative_numbers = true)]
     pub output_interval: Option<f64>,
     /// Variables to plot, comma separated.
     #[arg(long, value_delimiter = ',')]
@@ -119,11 +119,19 @@ pub fn run(a: Args) -> anyhow::Result<()> {
         Some(dt) => master::run(&wiring, &opts, &mut Thinned::new(sink, dt)),
         None => master::run(&wiring, &opts, sink),
     };
+    let rows = csv.rows();
+    drop(csv);
     let summary = result.map_err(|e| {
-        anyhow::anyhow!(
-            "{e}\n(results up to the failure are in {})",
-            a.out.display()
-        )
+        if rows == 0 {
+            // Nothing was simulated: leave no header-only file behind.
+            let _ = std::fs::remove_file(&a.out);
+            anyhow::anyhow!("{e}\n(no results were written)")
+        } else {
+            anyhow::anyhow!(
+                "{e}\n(the {rows} rows up to the failure are in {})",
+                a.out.display()
+            )
+        }
     })?;
     if plotting {
         crate::master::plot::plot_svg(&table, &a.plot, &a.plot_out)?;

@@ -95,6 +95,23 @@ fn run_inner(
         )));
     }
     let tolerance = opts.tolerance.or(w.ssp.settings.variable_step_tolerance);
+    let positive = |what: &str, x: Option<f64>| match x {
+        Some(v) if !(v > 0.0 && v.is_finite()) => Err(MasterError::Setting(format!(
+            "{what} must be a positive number, got {v}"
+        ))),
+        _ => Ok(()),
+    };
+    positive("the variable-step tolerance", tolerance)?;
+    positive("the smallest step (s)", opts.min_step_s)?;
+    positive("the largest step (s)", opts.max_step_s)?;
+    positive("the coupling tolerance", Some(opts.coupling_tolerance))?;
+    if let (Some(lo), Some(hi)) = (opts.min_step_s, opts.max_step_s) {
+        if lo > hi {
+            return Err(MasterError::Setting(format!(
+                "the smallest step ({lo} s) is larger than the largest ({hi} s)"
+            )));
+        }
+    }
     let mut sim = Simulation::new(w, opts)?;
     if opts.coupling_iterations > 0 && !sim.can_rollback {
         return Err(MasterError::Setting(

@@ -6,13 +6,14 @@ use std::path::PathBuf;
 #[derive(Debug, thiserror::Error)]
 pub enum MasterError {
     /// A file could not be read or written.
-    #[error("{path}: {source}")]
+    // The cause is part of the message and not also a `source`, so that `{:#}` (anyhow's
+    // chain) does not print it twice.
+    #[error("{path}: {cause}")]
     Io {
         /// The file.
         path: PathBuf,
         /// The cause.
-        #[source]
-        source: std::io::Error,
+        cause: std::io::Error,
     },
     /// The `.fmu` or `.ssp` is not a readable zip archive.
     #[error("{path}: corrupted or not a zip archive: {reason}")]
@@ -97,7 +98,7 @@ pub enum MasterError {
         reason: String,
     },
     /// Connection checks failed; one line per problem.
-    #[error("{path}: {} connection error(s):\n  {}", .problems.len(), .problems.join("\n  "))]
+    #[error("{path}: {} problem(s) in the connections and settings:\n  {}", .problems.len(), .problems.join("\n  "))]
     Check {
         /// The system file.
         path: PathBuf,
@@ -148,7 +149,7 @@ impl MasterError {
     pub fn io(path: impl Into<PathBuf>, source: std::io::Error) -> Self {
         Self::Io {
             path: path.into(),
-            source,
+            cause: source,
         }
     }
 }

@@ -61,6 +61,7 @@ pub struct Csv {
     last_flush: Instant,
     flush_every: Duration,
     line: String,
+    rows: usize,
 }
 
 impl Csv {
@@ -73,7 +74,13 @@ impl Csv {
             last_flush: Instant::now(),
             flush_every: Duration::from_millis(100),
             line: String::new(),
+            rows: 0,
         })
+    }
+
+    /// How many data rows have been written (the header not counted).
+    pub fn rows(&self) -> usize {
+        self.rows
     }
 
     fn write_line(&mut self) -> Result<()> {
@@ -106,6 +113,7 @@ impl RowSink for Csv {
         }
         self.line.push('\n');
         self.write_line()?;
+        self.rows += 1;
         if self.last_flush.elapsed() >= self.flush_every {
             self.finish()?;
         }

@@ -65,7 +65,7 @@ def test_unit_mismatch(tmp_path):
     ssd = write_ssd(tmp_path, [("engine", master_fmu("mt_rocket")), ("body", master_fmu("mt_point_mass"))],
                     [("engine.thrust_n", "body.propellant_flow_kg_s")], stop=1.0, step=0.1)
     err, out = run_failing(tmp_path, ssd)
-    assert "SystemStructure.ssd: 1 connection error(s)" in err
+    assert "SystemStructure.ssd: 1 problem(s) in the connections and settings" in err
     assert "engine.thrust_n -> body.propellant_flow_kg_s: unit mismatch: N (kg.m.s^-2) to kg/s (kg.s^-1)" in err
     assert out.read_text() == PREVIOUS
 
@@ -84,7 +84,7 @@ def test_fmi2error_mid_run_keeps_rows(tmp_path):
     err, out = run_failing(tmp_path, ssd)
     assert "f: fmi2DoStep returned fmi2Error at t = 0.5 s" in err
     assert "planned failure at error_time_s = 0.55" in err
-    assert "results up to the failure are in" in err
+    assert "(the 6 rows up to the failure are in" in err
     r = read_csv(out)
     np.testing.assert_allclose(r["time"], [0.0, 0.1, 0.2, 0.3, 0.4, 0.5], rtol=0, atol=1e-12)
     # x' = u = 1: x equals time on every kept row.
@@ -107,3 +107,17 @@ def test_discard_rollback_completes(tmp_path):
     assert p.returncode == 1
     assert "f returned fmi2Discard (it reached t = 0 s, its fmi2LastSuccessfulTime)" in p.stderr
     assert "not every FMU can restore its state" in p.stderr
+
+
+def test_bad_settings_leave_no_results_file(tmp_path):
+    """A setting the master refuses before the first step (a negative tolerance, a negative
+    step) is named, and no header-only results file is left behind."""
+    ssd = write_ssd(tmp_path, [("f", master_fmu("mt_faulty"))], [], stop=1.0, step=0.1)
+    out = tmp_path / "results.csv"
+    for args, message in [(["--variable-step", "-1"], "the variable-step tolerance must be a positive number, got -1"),
+                          (["--step", "-0.1"], "a positive step (start 0 s, stop 1 s, step -0.1 s)")]:
+        p = run_arcc("run", ssd, "--out", out, *args, check=False)
+        assert p.returncode == 1, p.stderr
+        assert message in p.stderr, p.stderr
+        assert "(no results were written)" in p.stderr
+        assert not out.exists()
