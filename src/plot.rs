@@ -46,6 +46,32 @@ fn range(values: impl Iterator<Item = f64>) -> (f64, f64) {
     (lo - pad, hi + pad)
 }
 
+/// Tick labels with as many decimals as the axis span needs (about ten ticks, one decimal to
+/// spare), trailing zeros trimmed: `400000`, `0.25`, `1.4`, not `400000.0`.
+fn tick_label(span: f64) -> impl Fn(&f64) -> String {
+    let step = (span / 10.0).abs();
+    let decimals = if step > 0.0 && step.is_finite() {
+        // One decimal more than the step's leading digit, so a tick at 0.25 on a 0.2-ish
+        // grid is not rounded; the trimming below removes what is not needed.
+        (1.0 - step.log10().floor()).clamp(0.0, 12.0) as usize
+    } else {
+        0
+    };
+    move |v: &f64| {
+        let t = format!("{:.*}", decimals, v);
+        let t = if t.contains('.') {
+            t.trim_end_matches('0').trim_end_matches('.').to_string()
+        } else {
+            t
+        };
+        if t == "-0" {
+            "0".to_string()
+        } else {
+            t
+        }
+    }
+}
+
 /// Draws `panels` in a grid of `columns` columns into an SVG file at `path`.
 pub fn panels_svg(
     path: &Path,
@@ -69,10 +95,13 @@ pub fn panels_svg(
             .x_label_area_size(36)
             .y_label_area_size(70)
             .build_cartesian_2d(x0..x1, y0..y1)?;
+        let (x_tick, y_tick) = (tick_label(x1 - x0), tick_label(y1 - y0));
         chart
             .configure_mesh()
             .x_desc(panel.x_label.as_str())
             .y_desc(panel.y_label.as_str())
+            .x_label_formatter(&x_tick)
+            .y_label_formatter(&y_tick)
             .draw()?;
         for (i, (name, points)) in panel.lines.iter().enumerate() {
             let colour = COLOURS[i % COLOURS.len()];
@@ -99,4 +128,23 @@ pub fn panels_svg(
     root.present()
         .with_context(|| format!("writing {}", path.display()))?;
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::tick_label;
+
+    #[test]
+    fn tick_labels_carry_only_the_decimals_the_span_needs() {
+        let big = tick_label(420_000.0);
+        assert_eq!(big(&400_000.0), "400000");
+        assert_eq!(big(&0.0), "0");
+        let small = tick_label(1.6);
+        assert_eq!(small(&1.4), "1.4");
+        assert_eq!(small(&-0.2), "-0.2");
+        assert_eq!(small(&0.25), "0.25");
+        assert_eq!(small(&0.0), "0");
+        assert_eq!(tick_label(0.02)(&0.015), "0.015");
+        assert_eq!(tick_label(0.0)(&3.0), "3");
+    }
 }

@@ -134,7 +134,12 @@ pub fn run(a: Args) -> anyhow::Result<()> {
         }
     })?;
     if plotting {
-        crate::master::plot::plot_svg(&table, &a.plot, &a.plot_out)?;
+        let unit_of = |name: &str| {
+            wiring
+                .lookup(name)
+                .and_then(|r| wiring.variable(r).unit.clone())
+        };
+        crate::master::plot::plot_svg(&table, &a.plot, &a.plot_out, &unit_of)?;
     }
     if a.json {
         println!("{}", serde_json::to_string(&summary)?);

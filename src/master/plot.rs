@@ -6,8 +6,14 @@ use super::results::Table;
 use crate::plot::{panels_svg, Panel};
 use std::path::Path;
 
-/// Draws `vars` (column names of `table`) against time into `out` (SVG), one panel each.
-pub fn plot_svg(table: &Table, vars: &[String], out: &Path) -> Result<()> {
+/// Draws `vars` (column names of `table`) against time into `out` (SVG), one panel each;
+/// `unit_of` gives a variable's unit for its axis label (`None` or empty: no unit).
+pub fn plot_svg(
+    table: &Table,
+    vars: &[String],
+    out: &Path,
+    unit_of: &dyn Fn(&str) -> Option<String>,
+) -> Result<()> {
     let cols: Vec<usize> = vars
         .iter()
         .map(|v| {
@@ -25,7 +31,7 @@ pub fn plot_svg(table: &Table, vars: &[String], out: &Path) -> Result<()> {
         .map(|(&c, name)| Panel {
             title: name.clone(),
             x_label: "time (s)".into(),
-            y_label: name.rsplit('.').next().unwrap_or(name).to_string(),
+            y_label: axis_label(name, unit_of(name).as_deref()),
             lines: vec![(
                 name.clone(),
                 table.rows.iter().map(|r| (r[0], r[c])).collect(),
@@ -39,4 +45,41 @@ pub fn plot_svg(table: &Table, vars: &[String], out: &Path) -> Result<()> {
     let columns = if panels.len() > 3 { 2 } else { 1 };
     panels_svg(out, &title, &panels, columns)
         .map_err(|e| MasterError::Setting(format!("{}: plotting failed: {e:#}", out.display())))
+}
+
+/// `vehicle_dynamics.speed_m_s` with unit `m/s` -> `speed (m/s)`: the variable's own name, its
+/// unit suffix (the unit spelled with underscores, any case) moved into the brackets.
+fn axis_label(name: &str, unit: Option<&str>) -> String {
+    let short = name.rsplit('.').next().unwrap_or(name);
+    let Some(unit) = unit.filter(|u| !u.is_empty()) else {
+        return short.replace('_', " ");
+    };
+    let suffix = format!("_{}", unit.replace(['/', '.'], "_")).to_lowercase();
+    let stem = if short.to_lowercase().ends_with(&suffix) && short.len() > suffix.len() {
+        &short[..short.len() - suffix.len()]
+    } else {
+        short
+    };
+    format!("{} ({unit})", stem.replace('_', " "))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::axis_label;
+
+    #[test]
+    fn axis_labels_move_the_unit_suffix_into_brackets() {
+        assert_eq!(
+            axis_label("vehicle_dynamics.speed_m_s", Some("m/s")),
+            "speed (m/s)"
+        );
+        assert_eq!(
+            axis_label("vehicle_dynamics.dynamic_pressure_pa", Some("Pa")),
+            "dynamic pressure (Pa)"
+        );
+        assert_eq!(axis_label("g.pitch_rad", Some("rad")), "pitch (rad)");
+        assert_eq!(axis_label("guidance.throttle", None), "throttle");
+        assert_eq!(axis_label("e.thrust", Some("N")), "thrust (N)");
+        assert_eq!(axis_label("sub.g1.y", Some("")), "y");
+    }
 }
