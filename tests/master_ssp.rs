@@ -242,3 +242,89 @@ fn nested_connector_cycle_is_an_error() {
         "{err}"
     );
 }
+
+/// Parameter mappings (SSP `ssm`): a component binding from an `.ssv` with an external `.ssm`
+/// that renames `gain` to `k` with factor 4 (k = 4 x 0.25 = 1), `b` unmapped and applied by
+/// name; a system binding inline with an inline mapping `offset_value` -> `int.x0` with offset
+/// -1 (x0 = 3 - 1 = 2). With u = 2: y = 2 k + b = 2.5, and x(2 s) = 2 + 2.5 x 2 = 7, exactly.
+#[test]
+fn val_parameter_mappings_rename_and_transform() {
+    let d = scratch("ssm");
+    std::fs::write(
+        d.join("src.ssv"),
+        r#"<?xml version="1.0"?>
+<ssv:ParameterSet xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues" version="1.0" name="src">
+  <ssv:Parameters>
+    <ssv:Parameter name="gain"><ssv:Real value="0.25"/></ssv:Parameter>
+    <ssv:Parameter name="b"><ssv:Real value="0.5"/></ssv:Parameter>
+  </ssv:Parameters>
+</ssv:ParameterSet>
+"#,
+    )
+    .unwrap();
+    std::fs::write(
+        d.join("src.ssm"),
+        r#"<?xml version="1.0"?>
+<ssm:ParameterMapping xmlns:ssm="http://ssp-standard.org/SSP1/SystemStructureParameterMapping" xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon" version="1.0">
+  <ssm:MappingEntry source="gain" target="k"><ssc:LinearTransformation factor="4"/></ssm:MappingEntry>
+</ssm:ParameterMapping>
+"#,
+    )
+    .unwrap();
+    let ssd = format!(
+        r#"<?xml version="1.0" encoding="UTF-8"?>
+<ssd:SystemStructureDescription xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription" xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon" xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues" xmlns:ssm="http://ssp-standard.org/SSP1/SystemStructureParameterMapping" version="1.0" name="ssm">
+  <ssd:System name="root">
+    <ssd:Elements>
+      <ssd:Component name="src" source="{gain}">
+        <ssd:ParameterBindings><ssd:ParameterBinding source="src.ssv"><ssd:ParameterMapping source="src.ssm"/></ssd:ParameterBinding></ssd:ParameterBindings>
+      </ssd:Component>
+      <ssd:Component name="int" source="{int}"/>
+    </ssd:Elements>
+    <ssd:Connections>
+      <ssd:Connection startElement="src" startConnector="y" endElement="int" endConnector="u"/>
+    </ssd:Connections>
+    <ssd:ParameterBindings><ssd:ParameterBinding>
+      <ssd:ParameterValues><ssv:ParameterSet version="1.0" name="sys"><ssv:Parameters>
+        <ssv:Parameter name="offset_value"><ssv:Real value="3"/></ssv:Parameter>
+      </ssv:Parameters></ssv:ParameterSet></ssd:ParameterValues>
+      <ssd:ParameterMapping><ssm:ParameterMapping version="1.0">
+        <ssm:MappingEntry source="offset_value" target="int.x0"><ssc:LinearTransformation factor="1" offset="-1"/></ssm:MappingEntry>
+      </ssm:ParameterMapping></ssd:ParameterMapping>
+    </ssd:ParameterBinding></ssd:ParameterBindings>
+  </ssd:System>
+  <ssd:DefaultExperiment startTime="0" stopTime="2"/>
+</ssd:SystemStructureDescription>
+"#,
+        gain = fmu("mt_gain").display(),
+        int = fmu("mt_integrator").display()
+    );
+    let p = d.join("SystemStructure.ssd");
+    std::fs::write(&p, &ssd).unwrap();
+    let w = Wiring::load(&p, &["src.u=2".into()]).unwrap();
+    let mut t = Table::default();
+    let opts = Options {
+        step_s: Some(0.5),
+        ..Options::default()
+    };
+    master::run(&w, &opts, &mut t).unwrap();
+    let col = |n: &str| t.names.iter().position(|x| x == n).unwrap();
+    let last = t.rows.last().unwrap();
+    assert_eq!(last[col("src.y")], 2.5);
+    assert_eq!(last[col("int.x")], 7.0);
+
+    // A transformation the master does not implement is refused by name, not ignored.
+    let bad = ssd.replace(
+        r#"<ssc:LinearTransformation factor="1" offset="-1"/>"#,
+        r#"<ssc:BooleanMappingTransformation><ssc:MapEntry source="true" target="false"/></ssc:BooleanMappingTransformation>"#,
+    );
+    std::fs::write(&p, bad).unwrap();
+    let Err(e) = Wiring::load(&p, &[]) else {
+        panic!("an unsupported mapping transformation loaded");
+    };
+    let e = e.to_string();
+    assert!(
+        e.contains("mapping of `offset_value`: BooleanMappingTransformation is not supported"),
+        "{e}"
+    );
+}

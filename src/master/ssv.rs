@@ -1,5 +1,7 @@
 //! Parameter bindings of an SSP system: inline `ssv:ParameterSet`s and external `.ssv` files,
-//! at system level (`component.variable`, with an optional `prefix`) or component level.
+//! at system level (`component.variable`, with an optional `prefix`) or component level, each
+//! with an optional `ssm:ParameterMapping` (inline or an external `.ssm` file) that renames
+//! parameters and applies a `LinearTransformation` to Real values.
 
 use super::error::{MasterError, Result};
 use super::ssp::{bad, read_text, required, resolve, type_of, Component, Parameter, System, Value};
@@ -39,12 +41,20 @@ pub(crate) fn bindings(
                 format!("expected <ParameterSet>, found <{}>", set.name),
             ));
         }
+        let mapping = mapping(binding, dir, shown)?;
         for p in set
             .child("Parameters")
             .map(|p| p.children.as_slice())
             .unwrap_or(&[])
         {
-            let full = format!("{prefix}{}", required(&origin, p, "name")?);
+            let own = required(&origin, p, "name")?;
+            // A mapped parameter goes to the entry's target, which names the parameter in the
+            // system or component as it is; the others keep their names, after the prefix.
+            let entry = mapping.iter().find(|e| e.source == own);
+            let full = match entry {
+                Some(e) => e.target.clone(),
+                None => format!("{prefix}{own}"),
+            };
             let Some(v) = p.children.iter().find(|c| type_of(&c.name).is_some()) else {
                 return Err(bad(
                     &origin,
@@ -76,6 +86,18 @@ pub(crate) fn bindings(
                     }
                 }),
                 _ => Value::String(text.to_string()),
+            };
+            let value = match (entry.and_then(|e| e.linear), value) {
+                (None, v) => v,
+                (Some((f, o)), Value::Real(x)) => Value::Real(f * x + o),
+                (Some(_), _) => {
+                    return Err(bad(
+                        &origin,
+                        format!(
+                            "parameter `{own}`: a LinearTransformation in its mapping applies to Real values only"
+                        ),
+                    ))
+                }
             };
             let (comp, var) = match component {
                 Some(c) => (c.to_string(), full),
@@ -118,4 +140,79 @@ pub fn split_system_name(components: &[Component], full: &str) -> Option<(String
         })
         .max_by_key(|c| c.name.len())
         .map(|c| (c.name.clone(), full[c.name.len() + 1..].to_string()))
+}
+
+/// One `ssm:MappingEntry`: the parameter's name in the set, its name in the system or
+/// component, and an optional `(factor, offset)`.
+struct MappingEntry {
+    source: String,
+    target: String,
+    linear: Option<(f64, f64)>,
+}
+
+/// The `ParameterMapping` of a binding, inline or from its `source` file; empty when there is
+/// none. Transformations other than `LinearTransformation` are refused by name.
+fn mapping(binding: &Element, dir: &Path, shown: &Path) -> Result<Vec<MappingEntry>> {
+    let Some(m) = binding.child("ParameterMapping") else {
+        return Ok(Vec::new());
+    };
+    let (map, origin) = match m.attr("source") {
+        Some(src) => {
+            let file = resolve(dir, src);
+            let text = read_text(&file)?;
+            (xml::parse(&text, &file)?, file)
+        }
+        None => {
+            let inner = m.child("ParameterMapping").ok_or_else(|| {
+                bad(
+                    shown,
+                    "a <ParameterMapping> has neither a source nor an inline <ssm:ParameterMapping>",
+                )
+            })?;
+            (inner.clone(), shown.to_path_buf())
+        }
+    };
+    if map.name != "ParameterMapping" {
+        return Err(bad(
+            &origin,
+            format!("expected <ParameterMapping>, found <{}>", map.name),
+        ));
+    }
+    let mut entries = Vec::new();
+    for e in map.children_named("MappingEntry") {
+        let source = required(&origin, e, "source")?.to_string();
+        let target = required(&origin, e, "target")?.to_string();
+        let mut linear = None;
+        for t in &e.children {
+            match t.name.as_str() {
+                "LinearTransformation" => {
+                    let num = |a: &str| -> Result<Option<f64>> {
+                        t.attr(a)
+                            .map(|v| {
+                                v.trim().parse::<f64>().map_err(|_| {
+                                    bad(&origin, format!("mapping of `{source}`: {a} `{v}` is not a number"))
+                                })
+                            })
+                            .transpose()
+                    };
+                    linear = Some((num("factor")?.unwrap_or(1.0), num("offset")?.unwrap_or(0.0)));
+                }
+                "Annotations" => {}
+                other => {
+                    return Err(MasterError::Unsupported {
+                        path: origin.clone(),
+                        reason: format!(
+                            "mapping of `{source}`: {other} is not supported (only LinearTransformation)"
+                        ),
+                    })
+                }
+            }
+        }
+        entries.push(MappingEntry {
+            source,
+            target,
+            linear,
+        });
+    }
+    Ok(entries)
 }
