@@ -26,7 +26,17 @@ const fn si(exponents: [i32; 8]) -> BaseUnit {
     }
 }
 
-/// Every unit symbol this project writes, with its base unit.
+const fn scaled(exponents: [i32; 8], factor: f64) -> BaseUnit {
+    BaseUnit {
+        exponents,
+        factor,
+        offset: 0.0,
+    }
+}
+
+/// Every unit symbol this project writes, with its base unit, then a few non-SI units that
+/// users write in parameter files and system descriptions (read and converted, never
+/// written: the FMUs are SI inside).
 pub const UNITS: &[(&str, BaseUnit)] = &[
     ("s", si([0, 0, 1, 0, 0, 0, 0, 0])),
     ("m", si([0, 1, 0, 0, 0, 0, 0, 0])),
@@ -52,6 +62,31 @@ pub const UNITS: &[(&str, BaseUnit)] = &[
     ("1/s", si([0, 0, -1, 0, 0, 0, 0, 0])),
     ("1/s2", si([0, 0, -2, 0, 0, 0, 0, 0])),
     ("rad/s2", si([0, 0, -2, 0, 0, 0, 0, 1])),
+    // Read only.
+    ("km", scaled([0, 1, 0, 0, 0, 0, 0, 0], 1e3)),
+    ("t", scaled([1, 0, 0, 0, 0, 0, 0, 0], 1e3)),
+    ("g", scaled([1, 0, 0, 0, 0, 0, 0, 0], 1e-3)),
+    ("min", scaled([0, 0, 1, 0, 0, 0, 0, 0], 60.0)),
+    ("h", scaled([0, 0, 1, 0, 0, 0, 0, 0], 3600.0)),
+    (
+        "deg",
+        scaled([0, 0, 0, 0, 0, 0, 0, 1], std::f64::consts::PI / 180.0),
+    ),
+    ("km/s", scaled([0, 1, -1, 0, 0, 0, 0, 0], 1e3)),
+    ("km/h", scaled([0, 1, -1, 0, 0, 0, 0, 0], 1e3 / 3600.0)),
+    ("kN", scaled([1, 1, -2, 0, 0, 0, 0, 0], 1e3)),
+    ("MN", scaled([1, 1, -2, 0, 0, 0, 0, 0], 1e6)),
+    ("kPa", scaled([1, -1, -2, 0, 0, 0, 0, 0], 1e3)),
+    ("MPa", scaled([1, -1, -2, 0, 0, 0, 0, 0], 1e6)),
+    ("bar", scaled([1, -1, -2, 0, 0, 0, 0, 0], 1e5)),
+    (
+        "degC",
+        BaseUnit {
+            exponents: [0, 0, 0, 0, 1, 0, 0, 0],
+            factor: 1.0,
+            offset: 273.15,
+        },
+    ),
 ];
 
 /// The base unit of `symbol`, if this project knows it.

@@ -328,3 +328,58 @@ fn val_parameter_mappings_rename_and_transform() {
         "{e}"
     );
 }
+
+/// A parameter value given in another unit (`ssv:Real unit`) is converted to the variable's
+/// unit: 1.5 t (a unit the `.ssd` defines as 1000 kg) sets mass0_kg = 1500 kg, and 2 km
+/// (the project's unit table) sets altitude0_m = 2000 m. A unit of another quantity is an error
+/// that names the parameter and both units.
+#[test]
+fn val_parameter_units_are_converted() {
+    let d = scratch("param-units");
+    let ssd = |mass_unit: &str| {
+        format!(
+            r#"<?xml version="1.0" encoding="UTF-8"?>
+<ssd:SystemStructureDescription xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription" xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon" xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues" version="1.0" name="units">
+  <ssd:System name="root">
+    <ssd:Elements>
+      <ssd:Component name="body" source="{pm}">
+        <ssd:ParameterBindings><ssd:ParameterBinding><ssd:ParameterValues><ssv:ParameterSet version="1.0" name="p"><ssv:Parameters>
+          <ssv:Parameter name="mass0_kg"><ssv:Real value="1.5" unit="{mass_unit}"/></ssv:Parameter>
+          <ssv:Parameter name="altitude0_m"><ssv:Real value="2" unit="km"/></ssv:Parameter>
+        </ssv:Parameters></ssv:ParameterSet></ssd:ParameterValues></ssd:ParameterBinding></ssd:ParameterBindings>
+      </ssd:Component>
+    </ssd:Elements>
+  </ssd:System>
+  <ssd:Units>
+    <ssc:Unit name="t"><ssc:BaseUnit kg="1" factor="1000"/></ssc:Unit>
+    <ssc:Unit name="h"><ssc:BaseUnit s="1" factor="3600"/></ssc:Unit>
+  </ssd:Units>
+  <ssd:DefaultExperiment startTime="0" stopTime="0.1"/>
+</ssd:SystemStructureDescription>
+"#,
+            pm = fmu("mt_point_mass").display()
+        )
+    };
+    let p = d.join("SystemStructure.ssd");
+    std::fs::write(&p, ssd("t")).unwrap();
+    let w = Wiring::load(&p, &[]).unwrap();
+    let mut t = Table::default();
+    let opts = Options {
+        step_s: Some(0.1),
+        ..Options::default()
+    };
+    master::run(&w, &opts, &mut t).unwrap();
+    let col = |n: &str| t.names.iter().position(|x| x == n).unwrap();
+    assert_eq!(t.rows[0][col("body.mass_kg")], 1500.0);
+    assert_eq!(t.rows[0][col("body.altitude_m")], 2000.0);
+
+    std::fs::write(&p, ssd("h")).unwrap();
+    let Err(e) = Wiring::load(&p, &[]) else {
+        panic!("a mass given in hours loaded");
+    };
+    let e = e.to_string();
+    assert!(
+        e.contains("body.mass0_kg: unit mismatch: the parameter is given in h (s), the variable is in kg (kg)"),
+        "{e}"
+    );
+}

@@ -173,10 +173,12 @@ pub fn resolve(w: &mut Wiring, sets: &[String]) -> Result<()> {
         }
     }
     let mut params = Vec::new();
-    for p in &w.ssp.parameters {
+    for p in &w.ssp.parameters.clone() {
         let origin = p.origin.display().to_string();
         if let Some(r) = var(w, &p.component, &p.variable, &mut problems) {
-            match check_value(w, r, p.value.clone()) {
+            match check_value(w, r, p.value.clone())
+                .and_then(|v| convert_parameter_unit(w, r, v, p.unit.as_deref()))
+            {
                 Ok(v) => params.push((r, v)),
                 Err(e) => problems.push(format!("{origin}: {e}")),
             }
@@ -241,6 +243,52 @@ pub fn check_value(w: &Wiring, r: VarRef, value: Value) -> std::result::Result<V
             "{name} is {}, the value {v:?} is not",
             kind_name(k)
         )),
+    }
+}
+
+/// A Real parameter given in `unit` (an `ssv:Real` unit), converted to the unit of the
+/// variable `r` (SI value = factor x + offset on both sides, FMI 2.0 BaseUnit). A unit with
+/// other SI exponents is an error; a unit without a definition, or a variable without a
+/// unit, applies the value as it is, with a warning.
+fn convert_parameter_unit(
+    w: &mut Wiring,
+    r: VarRef,
+    value: Value,
+    unit: Option<&str>,
+) -> std::result::Result<Value, String> {
+    let (Some(given), Value::Real(x)) = (unit, &value) else {
+        return Ok(value);
+    };
+    let name = w.name(r);
+    let Some(wanted) = w.variable(r).unit.clone().filter(|u| !u.is_empty()) else {
+        w.warnings.push(format!(
+            "{name}: the parameter is given in {given}, the variable declares no unit; applied as it is"
+        ));
+        return Ok(value);
+    };
+    if wanted == given {
+        return Ok(value);
+    }
+    let md = &w.components[r.comp].fmu.description;
+    match (unit_of(w, md, given), unit_of(w, md, &wanted)) {
+        (Some(bg), Some(bw)) => {
+            if bg.exponents != bw.exponents {
+                return Err(format!(
+                    "{name}: unit mismatch: the parameter is given in {given} ({}), the variable is in {wanted} ({})",
+                    describe(&bg),
+                    describe(&bw)
+                ));
+            }
+            Ok(Value::Real(
+                (bg.factor * x + bg.offset - bw.offset) / bw.factor,
+            ))
+        }
+        _ => {
+            w.warnings.push(format!(
+                "{name}: unit `{given}` or `{wanted}` has no definition; the parameter is applied as it is"
+            ));
+            Ok(value)
+        }
     }
 }
 

@@ -77,6 +77,8 @@ pub struct Parameter {
     pub variable: String,
     /// Value.
     pub value: Value,
+    /// The unit the value is given in (`unit` on `ssv:Real`), converted to the variable's.
+    pub unit: Option<String>,
     /// The file that set it.
     pub origin: PathBuf,
 }

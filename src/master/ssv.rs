@@ -122,6 +122,7 @@ pub(crate) fn bindings(
                 component: comp,
                 variable: var,
                 value,
+                unit: v.attr("unit").map(str::to_string).filter(|u| !u.is_empty()),
                 origin: origin.clone(),
             });
         }
