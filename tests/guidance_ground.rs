@@ -19,18 +19,25 @@ fn inputs(on_ground: bool, speed_m_s: f64, altitude_m: f64) -> GuidanceInputs {
     }
 }
 
+/// Guidance time at 50 Hz.
+struct Clock(f64);
+
+impl Clock {
+    fn step(&mut self, g: &mut Guidance, inp: GuidanceInputs) {
+        const H_S: f64 = 0.02;
+        g.step(&inp, self.0, H_S).unwrap();
+        self.0 += H_S;
+    }
+}
+
 /// Roll, rotation, lift-off, then the vehicle settles back on the runway at 300 m/s (q 55 kPa,
 /// above the 50 kPa hold): guidance stays in the climb until it is airborne again, and only
 /// then enters the constant-q phase.
 #[test]
 fn regress_no_constant_q_on_the_runway() {
     let mut g = Guidance::new(GuidanceParams::default()).unwrap();
-    let h = 0.02;
-    let mut t = 0.0;
-    let mut step = |g: &mut Guidance, inp: GuidanceInputs| {
-        g.step(&inp, t, h).unwrap();
-        t += h;
-    };
+    let mut clock = Clock(0.0);
+    let mut step = |g: &mut Guidance, inp: GuidanceInputs| clock.step(g, inp);
     step(&mut g, inputs(true, 0.0, 0.0));
     assert_eq!(g.phase, Phase::TakeoffRoll);
     step(&mut g, inputs(true, 130.0, 0.0));
@@ -51,12 +58,8 @@ fn regress_no_constant_q_on_the_runway() {
 #[test]
 fn regress_touchdown_in_constant_q_returns_to_the_climb() {
     let mut g = Guidance::new(GuidanceParams::default()).unwrap();
-    let h = 0.02;
-    let mut t = 0.0;
-    let mut step = |g: &mut Guidance, inp: GuidanceInputs| {
-        g.step(&inp, t, h).unwrap();
-        t += h;
-    };
+    let mut clock = Clock(0.0);
+    let mut step = |g: &mut Guidance, inp: GuidanceInputs| clock.step(g, inp);
     step(&mut g, inputs(true, 0.0, 0.0));
     step(&mut g, inputs(true, 130.0, 0.0));
     step(&mut g, inputs(false, 160.0, 5.0));

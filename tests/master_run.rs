@@ -21,6 +21,20 @@ fn col(t: &Table, name: &str) -> usize {
 }
 
 /// `x' = k` with the integrator exact for held inputs: x(t) = k t exactly at every point.
+/// A system of one `mt_faulty` with one parameter set, 1 s in steps of 0.1 s, in its own
+/// scratch directory.
+fn faulty(dir: &str, param: &str, value: f64) -> (std::path::PathBuf, std::path::PathBuf) {
+    let d = scratch(dir);
+    let ssd = write_ssd(
+        &d,
+        &[Comp("f", fmu("mt_faulty"), &[(param, value)])],
+        &[],
+        1.0,
+        0.1,
+    );
+    (d, ssd)
+}
+
 #[test]
 fn val_integrator_of_constant_gain_is_linear() {
     let d = scratch("linear");
@@ -118,14 +132,7 @@ fn val_newton_solves_loop_where_fixed_point_diverges() {
 /// restores and retries, and the integral of u = 1 is still exact at the end.
 #[test]
 fn regress_discard_is_retried_with_smaller_steps() {
-    let d = scratch("discard");
-    let ssd = write_ssd(
-        &d,
-        &[Comp("f", fmu("mt_faulty"), &[("max_step_s", 0.03)])],
-        &[],
-        1.0,
-        0.1,
-    );
+    let (_, ssd) = faulty("discard", "max_step_s", 0.03);
     let (s, t) = run_table(&ssd, &Options::default());
     assert_eq!(s.stop_reason, "stop time reached");
     // Each 0.1 s grid step: two rejections (0.1, 0.05), then four 0.025 s sub-steps.
@@ -142,14 +149,7 @@ fn regress_discard_is_retried_with_smaller_steps() {
 /// names the FMU and the time it reached, and no error.
 #[test]
 fn discard_with_terminated_ends_the_run_at_the_last_common_point() {
-    let d = scratch("terminated");
-    let ssd = write_ssd(
-        &d,
-        &[Comp("f", fmu("mt_faulty"), &[("terminate_time_s", 0.35)])],
-        &[],
-        1.0,
-        0.1,
-    );
+    let (_, ssd) = faulty("terminated", "terminate_time_s", 0.35);
     let (s, t) = run_table(&ssd, &Options::default());
     assert!(
         s.stop_reason
@@ -175,14 +175,7 @@ fn discard_with_terminated_ends_the_run_at_the_last_common_point() {
 /// A Discard that cannot be retried (rollback off) is an error that says how far the FMU got.
 #[test]
 fn unretriable_discard_names_the_last_successful_time() {
-    let d = scratch("discard-no-rollback");
-    let ssd = write_ssd(
-        &d,
-        &[Comp("f", fmu("mt_faulty"), &[("max_step_s", 0.03)])],
-        &[],
-        1.0,
-        0.1,
-    );
+    let (_, ssd) = faulty("discard-no-rollback", "max_step_s", 0.03);
     let w = Wiring::load(&ssd, &[]).unwrap();
     let opts = Options {
         rollback: false,
@@ -200,14 +193,7 @@ fn unretriable_discard_names_the_last_successful_time() {
 /// before it.
 #[test]
 fn fmi2error_mid_run_stops_cleanly_and_keeps_csv() {
-    let d = scratch("error");
-    let ssd = write_ssd(
-        &d,
-        &[Comp("f", fmu("mt_faulty"), &[("error_time_s", 0.5)])],
-        &[],
-        1.0,
-        0.1,
-    );
+    let (d, ssd) = faulty("error", "error_time_s", 0.5);
     let w = Wiring::load(&ssd, &[]).unwrap();
     let out = d.join("out.csv");
     let mut csv = Csv::create(&out).unwrap();

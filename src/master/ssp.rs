@@ -176,20 +176,29 @@ fn single_fmu(path: &Path) -> System {
         .file_stem()
         .map(|s| s.to_string_lossy().into_owned())
         .unwrap_or_else(|| "fmu".to_string());
-    System {
-        path: path.to_path_buf(),
-        name: name.clone(),
-        components: vec![Component {
-            name,
-            source: path.to_path_buf(),
-            connectors: Vec::new(),
-        }],
-        connections: Vec::new(),
-        parameters: Vec::new(),
-        units: Vec::new(),
-        default_experiment: DefaultExperiment::default(),
-        settings: MasterSettings::default(),
-        _unpacked: None,
+    let mut system = System::empty(path, &name);
+    system.components.push(Component {
+        name,
+        source: path.to_path_buf(),
+        connectors: Vec::new(),
+    });
+    system
+}
+
+impl System {
+    /// A system named `name` read from `path`, with nothing in it yet.
+    fn empty(path: &Path, name: &str) -> Self {
+        System {
+            path: path.to_path_buf(),
+            name: name.to_string(),
+            components: Vec::new(),
+            connections: Vec::new(),
+            parameters: Vec::new(),
+            units: Vec::new(),
+            default_experiment: DefaultExperiment::default(),
+            settings: MasterSettings::default(),
+            _unpacked: None,
+        }
     }
 }
 
@@ -260,17 +269,7 @@ pub fn read(path: &Path) -> Result<System> {
     let sys = root
         .child("System")
         .ok_or_else(|| bad(&shown, "no <System> element"))?;
-    let mut system = System {
-        path: path.to_path_buf(),
-        name: sys.attr("name").unwrap_or("").to_string(),
-        components: Vec::new(),
-        connections: Vec::new(),
-        parameters: Vec::new(),
-        units: Vec::new(),
-        default_experiment: DefaultExperiment::default(),
-        settings: MasterSettings::default(),
-        _unpacked: None,
-    };
+    let mut system = System::empty(path, sys.attr("name").unwrap_or(""));
     let mut raw = Vec::new();
     read_system(&mut system, &mut raw, sys, "", &dir, &shown)?;
     system.connections = flatten(&shown, &raw)?;

@@ -19,28 +19,10 @@ pub(crate) fn bindings(
 ) -> Result<()> {
     for binding in b.children_named("ParameterBinding") {
         let prefix = binding.attr("prefix").unwrap_or("");
-        let (set, origin) = if let Some(src) = binding.attr("source") {
-            let file = resolve(dir, src);
-            let text = read_text(&file)?;
-            (xml::parse(&text, &file)?, file)
-        } else {
-            let values = binding
-                .child("ParameterValues")
-                .and_then(|v| v.child("ParameterSet"))
-                .ok_or_else(|| {
-                    bad(
-                        shown,
-                        "a <ParameterBinding> has neither a source nor an inline <ParameterSet>",
-                    )
-                })?;
-            (values.clone(), shown.to_path_buf())
-        };
-        if set.name != "ParameterSet" {
-            return Err(bad(
-                &origin,
-                format!("expected <ParameterSet>, found <{}>", set.name),
-            ));
-        }
+        let inline = binding
+            .child("ParameterValues")
+            .and_then(|v| v.child("ParameterSet"));
+        let (set, origin) = source_or_inline(binding, inline, "ParameterSet", dir, shown)?;
         let mapping = mapping(binding, dir, shown)?;
         for p in set
             .child("Parameters")
@@ -157,28 +139,8 @@ fn mapping(binding: &Element, dir: &Path, shown: &Path) -> Result<Vec<MappingEnt
     let Some(m) = binding.child("ParameterMapping") else {
         return Ok(Vec::new());
     };
-    let (map, origin) = match m.attr("source") {
-        Some(src) => {
-            let file = resolve(dir, src);
-            let text = read_text(&file)?;
-            (xml::parse(&text, &file)?, file)
-        }
-        None => {
-            let inner = m.child("ParameterMapping").ok_or_else(|| {
-                bad(
-                    shown,
-                    "a <ParameterMapping> has neither a source nor an inline <ssm:ParameterMapping>",
-                )
-            })?;
-            (inner.clone(), shown.to_path_buf())
-        }
-    };
-    if map.name != "ParameterMapping" {
-        return Err(bad(
-            &origin,
-            format!("expected <ParameterMapping>, found <{}>", map.name),
-        ));
-    }
+    let inline = m.child("ParameterMapping");
+    let (map, origin) = source_or_inline(m, inline, "ParameterMapping", dir, shown)?;
     let mut entries = Vec::new();
     for e in map.children_named("MappingEntry") {
         let source = required(&origin, e, "source")?.to_string();
@@ -216,4 +178,42 @@ fn mapping(binding: &Element, dir: &Path, shown: &Path) -> Result<Vec<MappingEnt
         });
     }
     Ok(entries)
+}
+
+/// The document an SSP reference element points to: the file named by its `source`
+/// attribute, else its `inline` child; either must be a `<root>` element. Returns the element
+/// and the file it came from, for messages.
+fn source_or_inline(
+    el: &Element,
+    inline: Option<&Element>,
+    root: &str,
+    dir: &Path,
+    shown: &Path,
+) -> Result<(Element, std::path::PathBuf)> {
+    let (doc, origin) = match el.attr("source") {
+        Some(src) => {
+            let file = resolve(dir, src);
+            let text = read_text(&file)?;
+            (xml::parse(&text, &file)?, file)
+        }
+        None => {
+            let doc = inline.ok_or_else(|| {
+                bad(
+                    shown,
+                    format!(
+                        "a <{}> has neither a source nor an inline <{root}>",
+                        el.name
+                    ),
+                )
+            })?;
+            (doc.clone(), shown.to_path_buf())
+        }
+    };
+    if doc.name != root {
+        return Err(bad(
+            &origin,
+            format!("expected <{root}>, found <{}>", doc.name),
+        ));
+    }
+    Ok((doc, origin))
 }
