@@ -103,7 +103,7 @@ fn parse_axis(s: &str) -> anyhow::Result<(String, Axis)> {
                     if n == 1 {
                         a
                     } else {
-                        a + (b - a) * i as f64 / (n - 1) as f64
+                        grid_point(a, b, i, n)
                     }
                 })
                 .collect(),
@@ -112,6 +112,14 @@ fn parse_axis(s: &str) -> anyhow::Result<(String, Axis)> {
         Axis::Values(nums(spec)?)
     };
     Ok((name.trim().to_string(), axis))
+}
+
+/// Point `i` of `n` evenly spaced from `a` to `b`, rounded to 12 significant digits, so that
+/// 0.028:0.042:8 gives 0.03 as typed rather than 0.030000000000000002 (a change far below any
+/// parameter's meaning, and the summary shows the value that was run).
+fn grid_point(a: f64, b: f64, i: usize, n: usize) -> f64 {
+    let x = a + (b - a) * i as f64 / (n - 1) as f64;
+    format!("{x:.11e}").parse().unwrap_or(x)
 }
 
 /// SplitMix64 (Steele, Lea and Flood 2014): small, seedable, good enough for sampling inputs.
@@ -269,4 +277,17 @@ pub fn run(a: Args) -> anyhow::Result<()> {
     std::fs::write(&a.summary, &text)?;
     eprintln!("{} runs; summary in {}", points.len(), a.summary.display());
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::grid_point;
+
+    #[test]
+    fn grid_points_are_the_values_a_person_types() {
+        let g: Vec<f64> = (0..8).map(|i| grid_point(0.028, 0.042, i, 8)).collect();
+        assert_eq!(g, [0.028, 0.03, 0.032, 0.034, 0.036, 0.038, 0.04, 0.042]);
+        assert_eq!(grid_point(2e6, 4e6, 1, 5), 2.5e6);
+        assert_eq!(grid_point(-1.0, 1.0, 1, 3), 0.0);
+    }
 }
