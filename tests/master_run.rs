@@ -410,3 +410,51 @@ fn a_binary_file_as_a_system_is_named_and_explained() {
         "{e}"
     );
 }
+
+/// `parallel_auto` times the first Jacobi steps' FMU calls both ways, in alternation, and
+/// keeps the faster. The results are bit-identical to plain sequential Jacobi, and for these
+/// light FMUs (well under a microsecond of FMU work per step, against a thread hand-off of
+/// several microseconds: a margin of more than ten) the choice is sequential. Asking for it
+/// with Gauss-Seidel is an error.
+#[test]
+fn parallel_auto_measures_and_keeps_the_faster_way() {
+    let d = scratch("parallel-auto");
+    let ssd = write_ssd(
+        &d,
+        &[
+            Comp("i1", fmu("mt_integrator"), &[]),
+            Comp("g1", fmu("mt_gain"), &[("k", 0.5)]),
+            Comp("g2", fmu("mt_gain"), &[("k", 2.0)]),
+            Comp("i2", fmu("mt_integrator"), &[]),
+        ],
+        &[("i1.x", "g1.u"), ("g1.y", "g2.u"), ("g2.y", "i2.u")],
+        1.0,
+        0.005,
+    );
+    let jacobi = |auto: bool| Options {
+        algorithm: Some(Algorithm::Jacobi),
+        parallel_auto: auto,
+        ..Options::default()
+    };
+    let (plain, tp) = run_table(&ssd, &jacobi(false));
+    let (auto, ta) = run_table(&ssd, &jacobi(true));
+    assert_eq!(plain.jacobi_threads, None);
+    let choice = auto.jacobi_threads.expect("a choice after 64 timed steps");
+    assert!(choice.starts_with("sequential by measurement"), "{choice}");
+    assert_eq!(tp.rows, ta.rows);
+
+    let w = Wiring::load(&ssd, &[]).unwrap();
+    let opts = Options {
+        algorithm: Some(Algorithm::GaussSeidel),
+        parallel_auto: true,
+        ..Options::default()
+    };
+    let Err(e) = master::run(&w, &opts, &mut NoRows) else {
+        panic!("parallel_auto with Gauss-Seidel ran");
+    };
+    assert!(
+        e.to_string()
+            .contains("applies to the Jacobi algorithm only"),
+        "{e}"
+    );
+}

@@ -24,6 +24,9 @@ pub struct Args {
     /// Jacobi only: step the FMUs on parallel threads (pays off for heavy FMUs only).
     #[arg(long)]
     pub parallel: bool,
+    /// Jacobi only: time the first steps with and without threads and keep the faster.
+    #[arg(long)]
+    pub parallel_auto: bool,
     /// Error-controlled variable macro steps with this relative tolerance.
     #[arg(long, value_name = "TOL", allow_negative_numbers = true)]
     pub variable_step: Option<f64>,
@@ -82,6 +85,7 @@ impl Args {
                 .map(str::parse::<Algorithm>)
                 .transpose()?,
             parallel: self.parallel,
+            parallel_auto: self.parallel_auto,
             tolerance: self.variable_step,
             step_doubling: self.step_doubling,
             min_step_s: self.min_step,

@@ -99,13 +99,7 @@ fn parse_axis(s: &str) -> anyhow::Result<(String, Axis)> {
         anyhow::ensure!(n >= 1, "--param {s}: n must be at least 1");
         Axis::Values(
             (0..n)
-                .map(|i| {
-                    if n == 1 {
-                        a
-                    } else {
-                        grid_point(a, b, i, n)
-                    }
-                })
+                .map(|i| if n == 1 { a } else { grid_point(a, b, i, n) })
                 .collect(),
         )
     } else {

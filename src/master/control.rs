@@ -5,7 +5,7 @@
 
 use super::error::{MasterError, Result};
 use super::results::{RowSink, Summary};
-use super::simulation::{Attempt, Options, Simulation};
+use super::simulation::{Algorithm, Attempt, Options, Simulation};
 use super::system::Wiring;
 use std::time::Instant;
 
@@ -113,6 +113,12 @@ fn run_inner(
         }
     }
     let mut sim = Simulation::new(w, opts)?;
+    if (opts.parallel || opts.parallel_auto) && sim.algorithm != Algorithm::Jacobi {
+        return Err(MasterError::Setting(
+            "parallel stepping (--parallel, --parallel-auto) applies to the Jacobi algorithm only"
+                .into(),
+        ));
+    }
     if opts.coupling_iterations > 0 && !sim.can_rollback {
         return Err(MasterError::Setting(
             "coupling iterations need every FMU to save and restore its state (canGetAndSetFMUstate)".into(),

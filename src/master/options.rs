@@ -38,6 +38,9 @@ pub struct Options {
     pub algorithm: Option<Algorithm>,
     /// Jacobi: step the FMUs on parallel threads.
     pub parallel: bool,
+    /// Jacobi: time the first steps' FMU calls with and without threads, in alternation, and
+    /// keep the faster for the rest of the run (the results are the same either way).
+    pub parallel_auto: bool,
     /// Error-controlled variable steps with this tolerance.
     pub tolerance: Option<f64>,
     /// Variable steps: estimate the error by step doubling (one step against two half
@@ -76,6 +79,7 @@ impl Default for Options {
             step_s: None,
             algorithm: None,
             parallel: false,
+            parallel_auto: false,
             tolerance: None,
             step_doubling: false,
             min_step_s: None,

@@ -143,6 +143,8 @@ pub struct Summary {
     pub wall_s: f64,
     /// Wall time spent inside each FMU's calls (s), when profiling.
     pub fmu_s: Vec<(String, f64)>,
+    /// With `parallel_auto`: which way the Jacobi steps ran, and the measurement behind it.
+    pub jacobi_threads: Option<String>,
 }
 
 impl std::fmt::Display for Summary {
@@ -161,6 +163,9 @@ impl std::fmt::Display for Summary {
             self.wall_s,
             1e6 * self.wall_s / (self.steps.max(1) as f64)
         )?;
+        if let Some(j) = &self.jacobi_threads {
+            writeln!(f, "Jacobi: {j}")?;
+        }
         for (name, s) in &self.fmu_s {
             writeln!(f, "  {name}: {s:.3} s in FMU calls")?;
         }

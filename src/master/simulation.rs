@@ -24,6 +24,22 @@ pub(crate) enum Attempt {
     Discarded(usize),
 }
 
+/// How many timed Jacobi steps each way `Options::parallel_auto` takes before it decides.
+const AUTO_SAMPLES: usize = 32;
+
+/// The measurement behind `Options::parallel_auto`: wall time of the FMU steps of each
+/// Jacobi step, without and with threads (ns).
+#[derive(Default)]
+struct AutoThreads {
+    sequential_ns: Vec<f64>,
+    parallel_ns: Vec<f64>,
+}
+
+fn median(v: &mut [f64]) -> f64 {
+    v.sort_by(f64::total_cmp);
+    v[v.len() / 2]
+}
+
 /// A system being simulated.
 pub struct Simulation<'w> {
     pub(crate) w: &'w Wiring,
@@ -32,6 +48,7 @@ pub struct Simulation<'w> {
     pub(crate) plan: std::sync::Arc<Plan>,
     pub(crate) algorithm: Algorithm,
     parallel: bool,
+    auto_threads: Option<AutoThreads>,
     loops: LoopSettings,
     states: Vec<fmi2FMUstate>,
     pub(crate) saved: Vec<f64>,
@@ -93,6 +110,8 @@ impl<'w> Simulation<'w> {
             plan: std::sync::Arc::new(graph::plan(w)),
             algorithm,
             parallel: opts.parallel,
+            auto_threads: (opts.parallel_auto && algorithm == Algorithm::Jacobi)
+                .then(AutoThreads::default),
             loops: opts.loops,
             states: vec![std::ptr::null_mut(); n],
             saved: ports.values.clone(),
@@ -254,6 +273,11 @@ impl<'w> Simulation<'w> {
                     self.timed(c, |p, i| p.set_inputs(c, i))?;
                 }
                 let mut discarded = None;
+                // parallel_auto: alternate the two ways until both have their samples.
+                let timing = self.auto_threads.as_ref().map(|a| {
+                    self.parallel = a.parallel_ns.len() < a.sequential_ns.len();
+                    Instant::now()
+                });
                 if self.parallel {
                     let outcomes: Vec<Result<Outcome>> = self
                         .inst
@@ -281,6 +305,9 @@ impl<'w> Simulation<'w> {
                         return Err(e);
                     }
                 }
+                if let Some(t0) = timing {
+                    self.record_auto_threads(1e9 * t0.elapsed().as_secs_f64());
+                }
                 if let Some(c) = discarded {
                     return Ok(Attempt::Discarded(c));
                 }
@@ -291,6 +318,31 @@ impl<'w> Simulation<'w> {
         }
         self.propagate_blocks(t_s + h_s, self.algorithm == Algorithm::GaussSeidel)?;
         Ok(Attempt::Done)
+    }
+
+    /// Adds one timed Jacobi step to the `parallel_auto` measurement, and decides once both
+    /// ways have [`AUTO_SAMPLES`]: the lower median wins.
+    fn record_auto_threads(&mut self, ns: f64) {
+        let Some(a) = &mut self.auto_threads else {
+            return;
+        };
+        if self.parallel {
+            a.parallel_ns.push(ns);
+        } else {
+            a.sequential_ns.push(ns);
+        }
+        if a.parallel_ns.len() < AUTO_SAMPLES || a.sequential_ns.len() < AUTO_SAMPLES {
+            return;
+        }
+        let (seq, par) = (median(&mut a.sequential_ns), median(&mut a.parallel_ns));
+        self.parallel = par < seq;
+        self.summary.jacobi_threads = Some(format!(
+            "{} by measurement (median of {AUTO_SAMPLES} steps' FMU calls: {:.2} us sequential, {:.2} us on threads)",
+            if self.parallel { "on threads" } else { "sequential" },
+            seq / 1e3,
+            par / 1e3
+        ));
+        self.auto_threads = None;
     }
 
     /// Saves every FMU state and the slots.
