@@ -54,18 +54,7 @@ fn main() {
         .and_then(|s| s.parse().ok())
         .unwrap_or(200_000);
     let d = scratch("bench");
-    let ssd = write_ssd(
-        &d,
-        &[
-            Comp("i1", fmu("mt_integrator"), &[]),
-            Comp("g1", fmu("mt_gain"), &[("k", 0.5)]),
-            Comp("g2", fmu("mt_gain"), &[("k", 2.0)]),
-            Comp("i2", fmu("mt_integrator"), &[]),
-        ],
-        &[("i1.x", "g1.u"), ("g1.y", "g2.u"), ("g2.y", "i2.u")],
-        1.0,
-        H_S,
-    );
+    let ssd = write_chain_ssd(&d, H_S);
     let w = Wiring::load(&ssd, &["i1.u=1".into()]).unwrap();
     // ARCC_BENCH_ONLY=gs runs just the Gauss-Seidel master, once (for callgrind: the
     // instruction count per step is the difference of two such runs over their step counts).

@@ -32,18 +32,36 @@ def ssd(sources):
 <ssd:DefaultExperiment startTime="0" stopTime="1000"/></ssd:SystemStructureDescription>'''
 
 
-def fmpy_loop(fmus, steps):
+def open_slave(path, name, validate=True):
+    """An fmpy FMU2Slave of the FMU at `path`, instantiated and initialized at t = 0; also its
+    model description."""
     from fmpy import extract, read_model_description
     from fmpy.fmi2 import FMU2Slave
+    md = read_model_description(str(path), validate=validate)
+    s = FMU2Slave(guid=md.guid, unzipDirectory=extract(str(path)),
+                  modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name)
+    s.instantiate()
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()
+    s.exitInitializationMode()
+    return s, md
+
+
+def step_alone(s, steps):
+    """ns per fmi2DoStep of `s` alone over `steps` steps; then frees it."""
+    t0 = time.perf_counter()
+    for n in range(steps):
+        s.doStep(n * H, H)
+    dt = time.perf_counter() - t0
+    s.terminate()
+    s.freeInstance()
+    return 1e9 * dt / steps
+
+
+def fmpy_loop(fmus, steps):
     slaves = {}
     for name, fid in CHAIN:
-        md = read_model_description(str(fmus / f"{fid}.fmu"))
-        s = FMU2Slave(guid=md.guid, unzipDirectory=extract(str(fmus / f"{fid}.fmu")),
-                      modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name)
-        s.instantiate()
-        s.setupExperiment(startTime=0.0)
-        s.enterInitializationMode()
-        s.exitInitializationMode()
+        s, md = open_slave(fmus / f"{fid}.fmu", name)
         slaves[name] = (s, {v.name: v.valueReference for v in md.modelVariables})
     out = {"i1": "x", "g1": "y", "g2": "y", "i2": "x"}
     val = {n: 0.0 for n, _ in CHAIN}
@@ -75,8 +93,6 @@ def libcosim(d, steps):
 
 
 def container(d, fmus, steps):
-    from fmpy import extract, read_model_description
-    from fmpy.fmi2 import FMU2Slave
     res = d / "resources"
     res.mkdir(exist_ok=True)
     for name, fid in CHAIN:
@@ -94,40 +110,15 @@ def container(d, fmus, steps):
     if len(sys.argv) > 3:
         # Kept for the Rust side, which steps the same container with no Python in between.
         shutil.copy(fmu, sys.argv[3])
-    md = read_model_description(str(fmu), validate=False)
-    s = FMU2Slave(guid=md.guid, unzipDirectory=extract(str(fmu)), modelIdentifier=md.coSimulation.modelIdentifier,
-                  instanceName="chain")
-    s.instantiate()
-    s.setupExperiment(startTime=0.0)
-    s.enterInitializationMode()
-    s.exitInitializationMode()
-    t0 = time.perf_counter()
-    for n in range(steps):
-        s.doStep(n * H, H)
-    dt = time.perf_counter() - t0
-    s.terminate()
-    s.freeInstance()
-    return 1e9 * dt / steps
+    # fmpy's schema check rejects the container's description; it loads and runs regardless.
+    s, _ = open_slave(fmu, "chain", validate=False)
+    return step_alone(s, steps)
 
 
 def fmpy_call_floor(fmus, steps):
     """One fmpy doStep on one trivial FMU: the Python-side cost inside the container figure."""
-    from fmpy import extract, read_model_description
-    from fmpy.fmi2 import FMU2Slave
-    md = read_model_description(str(fmus / "mt_gain.fmu"))
-    s = FMU2Slave(guid=md.guid, unzipDirectory=extract(str(fmus / "mt_gain.fmu")),
-                  modelIdentifier=md.coSimulation.modelIdentifier, instanceName="floor")
-    s.instantiate()
-    s.setupExperiment(startTime=0.0)
-    s.enterInitializationMode()
-    s.exitInitializationMode()
-    t0 = time.perf_counter()
-    for n in range(steps):
-        s.doStep(n * H, H)
-    dt = time.perf_counter() - t0
-    s.terminate()
-    s.freeInstance()
-    return 1e9 * dt / steps
+    s, _ = open_slave(fmus / "mt_gain.fmu", "floor")
+    return step_alone(s, steps)
 
 
 def main():

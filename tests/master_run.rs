@@ -419,18 +419,7 @@ fn a_binary_file_as_a_system_is_named_and_explained() {
 #[test]
 fn parallel_auto_measures_and_keeps_the_faster_way() {
     let d = scratch("parallel-auto");
-    let ssd = write_ssd(
-        &d,
-        &[
-            Comp("i1", fmu("mt_integrator"), &[]),
-            Comp("g1", fmu("mt_gain"), &[("k", 0.5)]),
-            Comp("g2", fmu("mt_gain"), &[("k", 2.0)]),
-            Comp("i2", fmu("mt_integrator"), &[]),
-        ],
-        &[("i1.x", "g1.u"), ("g1.y", "g2.u"), ("g2.y", "i2.u")],
-        1.0,
-        0.005,
-    );
+    let ssd = write_chain_ssd(&d, 0.005);
     let jacobi = |auto: bool| Options {
         algorithm: Some(Algorithm::Jacobi),
         parallel_auto: auto,

@@ -117,18 +117,7 @@ fn val_nested_system_flattens_to_the_flat_chain() {
     let d = scratch("nested");
     let (int, gain) = (fmu("mt_integrator"), fmu("mt_gain"));
     std::fs::create_dir_all(d.join("flat")).unwrap();
-    let flat = write_ssd(
-        &d.join("flat"),
-        &[
-            Comp("i1", int.clone(), &[]),
-            Comp("g1", gain.clone(), &[("k", 0.5)]),
-            Comp("g2", gain.clone(), &[("k", 2.0)]),
-            Comp("i2", int.clone(), &[]),
-        ],
-        &[("i1.x", "g1.u"), ("g1.y", "g2.u"), ("g2.y", "i2.u")],
-        1.0,
-        0.01,
-    );
+    let flat = write_chain_ssd(&d.join("flat"), 0.01);
     let nested = format!(
         r#"<?xml version="1.0" encoding="UTF-8"?>
 <ssd:SystemStructureDescription xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription" xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon" xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues" version="1.0" name="nested">

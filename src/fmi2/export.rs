@@ -67,14 +67,10 @@ fn refused<M: Model>(inst: &mut Instance<M>, call: Call) -> fmi2Status {
         );
         return fmi2Error;
     }
-    // No panic can happen here, outside the guard: check() is Err for every refused call,
-    // and a stray Ok logs nothing and returns fmi2Error all the same.
-    let (s, m) = inst.check(call).err().unwrap_or((fmi2Error, String::new()));
-    if !m.is_empty() {
-        inst.logger.log(s, &m);
-    }
+    let m = inst.refusal(call);
+    inst.logger.log(fmi2Error, &m);
     inst.state = State::Error;
-    s
+    fmi2Error
 }
 
 /// A body that failed (a non-OK status with its message) or panicked.

@@ -52,17 +52,14 @@ impl<M: Model> Instance<M> {
         }
     }
 
-    /// Checks that `call` is legal now.
-    pub fn check(&self, call: Call) -> Result<(), Failure> {
-        if call.is_allowed_in(self.state) {
-            Ok(())
-        } else {
-            Err(err(format!(
-                "{} is not allowed in state {:?} (FMI 2.0 call sequence)",
-                call.name(),
-                self.state
-            )))
-        }
+    /// Why `call` is not allowed in the current state (the export layer checks
+    /// [`Call::is_allowed_in`] on every call and asks this only when it is not).
+    pub fn refusal(&self, call: Call) -> String {
+        format!(
+            "{} is not allowed in state {:?} (FMI 2.0 call sequence)",
+            call.name(),
+            self.state
+        )
     }
 
     /// The time of the last successful communication point.
@@ -190,6 +187,16 @@ impl<M: Model> Instance<M> {
         }
     }
 
+    /// Which variables fmi2Set* may change now.
+    #[inline(always)]
+    fn set_phase(&self) -> SetPhase {
+        match self.state {
+            State::Instantiated => SetPhase::Instantiated,
+            State::InitializationMode => SetPhase::Initialization,
+            _ => SetPhase::Stepping,
+        }
+    }
+
     /// fmi2Get{Real,Integer,Boolean}: `out[k]` receives the value of `vrs[k]` as f64.
     #[inline(always)]
     pub fn get(
@@ -216,11 +223,7 @@ impl<M: Model> Instance<M> {
         ty: VarType,
         value: impl Fn(usize) -> f64,
     ) -> Result<(), Failure> {
-        let phase = match self.state {
-            State::Instantiated => SetPhase::Instantiated,
-            State::InitializationMode => SetPhase::Initialization,
-            _ => SetPhase::Stepping,
-        };
+        let phase = self.set_phase();
         let table = M::variables();
         for (k, &vr) in vrs.iter().enumerate() {
             let i = self.lookup(vr, ty)?;
@@ -242,11 +245,7 @@ impl<M: Model> Instance<M> {
     #[cold]
     #[inline(never)]
     fn bad_value(&self, var: &Variable, x: f64) -> Failure {
-        let phase = match self.state {
-            State::Instantiated => SetPhase::Instantiated,
-            State::InitializationMode => SetPhase::Initialization,
-            _ => SetPhase::Stepping,
-        };
+        let phase = self.set_phase();
         if !var.settable(phase) {
             return err(format!(
                 "`{}` ({:?}, {:?}) cannot be set in state {:?}",

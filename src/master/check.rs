@@ -36,6 +36,15 @@ fn unit_of(w: &Wiring, md: &ModelDescription, unit: &str) -> Option<BaseUnit> {
         .or_else(|| w.ssp.units.iter().find(|u| u.name == unit).map(|u| u.base))
 }
 
+/// `(factor, offset)` that take a value in unit `from` to unit `to` of the same quantity:
+/// the SI value is factor x + offset on both sides (FMI 2.0 BaseUnit).
+fn conversion(from: &BaseUnit, to: &BaseUnit) -> (f64, f64) {
+    (
+        from.factor / to.factor,
+        (from.offset - to.offset) / to.factor,
+    )
+}
+
 fn describe(b: &BaseUnit) -> String {
     let mut parts: Vec<String> = crate::units::EXPONENT_NAMES
         .iter()
@@ -130,9 +139,7 @@ pub fn resolve(w: &mut Wiring, sets: &[String]) -> Result<()> {
                         ));
                         continue;
                     }
-                    // SI value = factor * x + offset on both sides (FMI 2.0 BaseUnit).
-                    factor = bf.factor / bt.factor;
-                    offset = (bf.offset - bt.offset) / bt.factor;
+                    (factor, offset) = conversion(&bf, &bt);
                 }
                 _ => w.warnings.push(format!(
                     "{label}: unit `{uf}` or `{ut}` has no definition; not checked"
@@ -279,9 +286,8 @@ fn convert_parameter_unit(
                     describe(&bw)
                 ));
             }
-            Ok(Value::Real(
-                (bg.factor * x + bg.offset - bw.offset) / bw.factor,
-            ))
+            let (f, o) = conversion(&bg, &bw);
+            Ok(Value::Real(f * x + o))
         }
         _ => {
             w.warnings.push(format!(

@@ -135,6 +135,14 @@ fn num(path: &Path, el: &Element, attr: &str) -> Result<Option<f64>> {
     }
 }
 
+/// The `(factor, offset)` of a `LinearTransformation` element (defaults 1 and 0).
+pub(crate) fn linear_transformation(path: &Path, t: &Element) -> Result<(f64, f64)> {
+    Ok((
+        num(path, t, "factor")?.unwrap_or(1.0),
+        num(path, t, "offset")?.unwrap_or(0.0),
+    ))
+}
+
 pub(crate) fn required<'a>(path: &Path, el: &'a Element, attr: &str) -> Result<&'a str> {
     el.attr(attr)
         .ok_or_else(|| bad(path, format!("<{}> has no {attr} attribute", el.name)))
@@ -420,13 +428,10 @@ fn read_system(
         if c.name != "Connection" {
             continue;
         }
-        let transformation = match c.child("LinearTransformation") {
-            None => None,
-            Some(t) => Some((
-                num(shown, t, "factor")?.unwrap_or(1.0),
-                num(shown, t, "offset")?.unwrap_or(0.0),
-            )),
-        };
+        let transformation = c
+            .child("LinearTransformation")
+            .map(|t| linear_transformation(shown, t))
+            .transpose()?;
         let end = |element: Option<&str>, connector: &str| match element {
             None => End::System(scope.to_string(), connector.to_string()),
             Some(e) if subsystems.iter().any(|s| s == e) => {

@@ -4,7 +4,10 @@
 //! parameters and applies a `LinearTransformation` to Real values.
 
 use super::error::{MasterError, Result};
-use super::ssp::{bad, read_text, required, resolve, type_of, Component, Parameter, System, Value};
+use super::ssp::{
+    bad, linear_transformation, read_text, required, resolve, type_of, Component, Parameter,
+    System, Value,
+};
 use super::xml::{self, Element};
 use std::path::Path;
 
@@ -148,18 +151,7 @@ fn mapping(binding: &Element, dir: &Path, shown: &Path) -> Result<Vec<MappingEnt
         let mut linear = None;
         for t in &e.children {
             match t.name.as_str() {
-                "LinearTransformation" => {
-                    let num = |a: &str| -> Result<Option<f64>> {
-                        t.attr(a)
-                            .map(|v| {
-                                v.trim().parse::<f64>().map_err(|_| {
-                                    bad(&origin, format!("mapping of `{source}`: {a} `{v}` is not a number"))
-                                })
-                            })
-                            .transpose()
-                    };
-                    linear = Some((num("factor")?.unwrap_or(1.0), num("offset")?.unwrap_or(0.0)));
-                }
+                "LinearTransformation" => linear = Some(linear_transformation(&origin, t)?),
                 "Annotations" => {}
                 other => {
                     return Err(MasterError::Unsupported {

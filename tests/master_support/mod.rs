@@ -152,6 +152,24 @@ pub fn write_ssd(
     p
 }
 
+/// The four light FMUs in a chain, integrator -> gain (k 0.5) -> gain (k 2) -> integrator
+/// (`i1`, `g1`, `g2`, `i2`; `i1.u` unconnected), run to 1 s in steps of `step_s`: the
+/// benchmark's system, and the tests' reference for it.
+pub fn write_chain_ssd(dir: &Path, step_s: f64) -> PathBuf {
+    write_ssd(
+        dir,
+        &[
+            Comp("i1", fmu("mt_integrator"), &[]),
+            Comp("g1", fmu("mt_gain"), &[("k", 0.5)]),
+            Comp("g2", fmu("mt_gain"), &[("k", 2.0)]),
+            Comp("i2", fmu("mt_integrator"), &[]),
+        ],
+        &[("i1.x", "g1.u"), ("g1.y", "g2.u"), ("g2.y", "i2.u")],
+        1.0,
+        step_s,
+    )
+}
+
 /// Reads a CSV written by the master: header and rows.
 pub fn read_csv(path: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
     let text = std::fs::read_to_string(path).unwrap();
