@@ -16,6 +16,7 @@ pub mod engine;
 pub mod fmi2;
 pub mod guidance;
 pub mod master;
+pub mod outfile;
 pub mod packaging;
 pub mod plot;
 pub mod thermo;

@@ -124,8 +124,8 @@ pub fn package(root: &Path, id: &str) -> anyhow::Result<PathBuf> {
 
 /// Writes the FMU archive `out` for `id`: `modelDescription.xml`, `binaries/linux64/<id>.so`
 /// and, when given, `documentation/index.html`. The one zip writer of the project (the
-/// master's tests package their test FMUs with it too). The archive is written to a temporary
-/// file beside `out` and renamed over it, so a concurrent reader never sees half an FMU.
+/// master's tests package their test FMUs with it too). The archive is written through
+/// [`crate::outfile::OutFile`], so a concurrent reader never sees half an FMU.
 pub fn write_fmu(
     out: &Path,
     id: &str,
@@ -133,12 +133,8 @@ pub fn write_fmu(
     lib: &[u8],
     doc: Option<&[u8]>,
 ) -> anyhow::Result<()> {
-    let dir = out
-        .parent()
-        .filter(|d| !d.as_os_str().is_empty())
-        .unwrap_or(Path::new("."));
-    let tmp = tempfile::NamedTempFile::new_in(dir)
-        .with_context(|| format!("creating a temporary file in {}", dir.display()))?;
+    let tmp = crate::outfile::OutFile::create(out)
+        .with_context(|| format!("writing {}", out.display()))?;
     let mut zip = zip::ZipWriter::new(tmp);
     let opts = zip::write::SimpleFileOptions::default()
         .compression_method(zip::CompressionMethod::Deflated)
@@ -154,14 +150,9 @@ pub fn write_fmu(
         zip.start_file(name.as_str(), opts)?;
         zip.write_all(bytes)?;
     }
-    let tmp = zip.finish()?;
-    // A temporary file is private (0600); an FMU is an ordinary readable file.
-    use std::os::unix::fs::PermissionsExt;
-    tmp.as_file()
-        .set_permissions(fs::Permissions::from_mode(0o644))?;
-    tmp.persist(out)
-        .with_context(|| format!("writing {}", out.display()))?;
-    Ok(())
+    zip.finish()?
+        .commit()
+        .with_context(|| format!("writing {}", out.display()))
 }
 
 #[cfg(test)]

@@ -82,7 +82,23 @@ pub fn panels_svg(
     let columns = columns.max(1);
     let rows = panels.len().div_ceil(columns).max(1);
     let size = (520 * columns as u32, 360 * rows as u32 + 40);
-    let root = SVGBackend::new(path, size).into_drawing_area();
+    let mut svg = String::new();
+    draw(&mut svg, size, title, panels, rows, columns)
+        .with_context(|| format!("drawing {}", path.display()))?;
+    crate::outfile::write(path, svg.as_bytes())
+        .with_context(|| format!("writing {}", path.display()))
+}
+
+/// Draws the panels into `svg`.
+fn draw(
+    svg: &mut String,
+    size: (u32, u32),
+    title: &str,
+    panels: &[Panel],
+    rows: usize,
+    columns: usize,
+) -> anyhow::Result<()> {
+    let root = SVGBackend::with_string(svg, size).into_drawing_area();
     root.fill(&WHITE)?;
     let root = root.titled(title, ("sans-serif", 22))?;
     let areas = root.split_evenly((rows, columns));
@@ -125,8 +141,7 @@ pub fn panels_svg(
                 .draw()?;
         }
     }
-    root.present()
-        .with_context(|| format!("writing {}", path.display()))?;
+    root.present()?;
     Ok(())
 }
 

@@ -1,6 +1,6 @@
 //! `arcc run SYSTEM`: simulate an SSP system and write its results as CSV.
 
-use crate::master::results::{Both, Csv, RowSink, Table, Thinned};
+use crate::master::results::{Both, Closed, Csv, RowSink, Table, Thinned};
 use crate::master::{self, Algorithm, Options, Wiring};
 use std::path::PathBuf;
 
@@ -48,7 +48,8 @@ pub struct Args {
     /// Stop when a Boolean becomes true (`comp.var`) or a threshold is crossed (`comp.var < 0`).
     #[arg(long = "stop-when")]
     pub stop_when: Vec<String>,
-    /// The results file.
+    /// The results file (`-`: standard output). Written beside itself and renamed into place;
+    /// a run that fails before its first row leaves an existing file as it was.
     #[arg(long, default_value = "results.csv")]
     pub out: PathBuf,
     /// Write one row per this much simulated time (s), plus the last; default: every step.
@@ -104,6 +105,21 @@ impl Args {
 /// Runs `arcc run`.
 pub fn run(a: Args) -> anyhow::Result<()> {
     let opts = a.options()?;
+    let to_stdout = a.out.as_os_str() == "-";
+    anyhow::ensure!(
+        !(to_stdout && a.json),
+        "--out - and --json would both write to standard output: give --out a file"
+    );
+    // Refuse a directory, device or FIFO before anything runs (renaming over it would
+    // replace it).
+    if !to_stdout {
+        crate::outfile::destination(&a.out)
+            .map_err(|e| anyhow::anyhow!("--out {}: {e}", a.out.display()))?;
+    }
+    if !a.plot.is_empty() {
+        crate::outfile::destination(&a.plot_out)
+            .map_err(|e| anyhow::anyhow!("--plot-out {}: {e}", a.plot_out.display()))?;
+    }
     let wiring = Wiring::load(&a.system, &a.sets)?;
     for w in &wiring.warnings {
         eprintln!("warning: {w}");
@@ -123,20 +139,25 @@ pub fn run(a: Args) -> anyhow::Result<()> {
         Some(dt) => master::run(&wiring, &opts, &mut Thinned::new(sink, dt)),
         None => master::run(&wiring, &opts, sink),
     };
-    let rows = csv.rows();
-    drop(csv);
-    let summary = result.map_err(|e| {
-        if rows == 0 {
-            // Nothing was simulated: leave no header-only file behind.
-            let _ = std::fs::remove_file(&a.out);
-            anyhow::anyhow!("{e}\n(no results were written)")
-        } else {
-            anyhow::anyhow!(
-                "{e}\n(the {rows} rows up to the failure are in {})",
-                a.out.display()
-            )
+    let shown = if to_stdout {
+        "standard output".to_string()
+    } else {
+        a.out.display().to_string()
+    };
+    // A run that wrote no row leaves `--out` as it was (no header-only file, and an earlier
+    // file of that name is not touched); otherwise the rows are renamed into place.
+    let closed = csv.close();
+    let summary = match (result, closed) {
+        (Ok(s), Ok(_)) => s,
+        (Ok(_), Err(e)) => return Err(e.into()),
+        (Err(e), Ok(Closed::Discarded)) => {
+            anyhow::bail!("{e}\n(no results were written; {shown} was not touched)")
         }
-    })?;
+        (Err(e), Ok(Closed::Kept { rows })) => {
+            anyhow::bail!("{e}\n(the {rows} rows up to the failure are in {shown})")
+        }
+        (Err(e), Err(c)) => anyhow::bail!("{e}\n(the results could not be kept: {c})"),
+    };
     if plotting {
         let unit_of = |name: &str| {
             wiring
@@ -149,7 +170,7 @@ pub fn run(a: Args) -> anyhow::Result<()> {
         println!("{}", serde_json::to_string(&summary)?);
     } else {
         eprint!("{summary}");
-        eprintln!("results in {}", a.out.display());
+        eprintln!("results in {shown}");
         if plotting {
             eprintln!("plot in {}", a.plot_out.display());
         }

@@ -268,7 +268,8 @@ pub fn run(a: Args) -> anyhow::Result<()> {
         text.push_str(&r);
         text.push('\n');
     }
-    std::fs::write(&a.summary, &text)?;
+    crate::outfile::write(&a.summary, text.as_bytes())
+        .map_err(|e| anyhow::anyhow!("{}: {e}", a.summary.display()))?;
     eprintln!("{} runs; summary in {}", points.len(), a.summary.display());
     Ok(())
 }

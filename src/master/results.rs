@@ -54,23 +54,65 @@ impl RowSink for Table {
     }
 }
 
+/// Where a [`Csv`] writes: a file (through [`crate::outfile::OutFile`]) or standard output.
+enum Sink {
+    File(crate::outfile::OutFile),
+    Stdout(std::io::Stdout),
+}
+
+impl Write for Sink {
+    fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
+        match self {
+            Sink::File(f) => f.write(buf),
+            Sink::Stdout(s) => s.write(buf),
+        }
+    }
+    fn flush(&mut self) -> std::io::Result<()> {
+        match self {
+            Sink::File(f) => f.flush(),
+            Sink::Stdout(s) => s.flush(),
+        }
+    }
+}
+
 /// Writes a CSV file, flushing at least every `flush_every` and at the end.
+///
+/// The file is written beside its destination and renamed into place by [`Csv::close`] (or
+/// when the `Csv` is dropped) if it holds at least one row; a run that wrote no row leaves
+/// the destination as it was (see [`crate::outfile`]). The path `-` writes to standard output.
 pub struct Csv {
     path: PathBuf,
-    out: std::io::BufWriter<std::fs::File>,
+    out: Option<std::io::BufWriter<Sink>>,
     last_flush: Instant,
     flush_every: Duration,
     line: String,
     rows: usize,
 }
 
+/// What [`Csv::close`] did with the file.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Closed {
+    /// The rows are in the destination (or were written to standard output).
+    Kept {
+        /// Data rows written (the header not counted).
+        rows: usize,
+    },
+    /// No row was written: the destination was left as it was.
+    Discarded,
+}
+
 impl Csv {
-    /// Creates `path`.
+    /// Starts writing `path`: a regular file (created or, once complete, replaced) or `-` for
+    /// standard output. Refuses a directory, a device, a FIFO or a socket.
     pub fn create(path: &Path) -> Result<Self> {
-        let file = std::fs::File::create(path).map_err(|e| MasterError::io(path, e))?;
+        let sink = if path == Path::new("-") {
+            Sink::Stdout(std::io::stdout())
+        } else {
+            Sink::File(crate::outfile::OutFile::create(path).map_err(|e| MasterError::io(path, e))?)
+        };
         Ok(Self {
             path: path.to_path_buf(),
-            out: std::io::BufWriter::new(file),
+            out: Some(std::io::BufWriter::new(sink)),
             last_flush: Instant::now(),
             flush_every: Duration::from_millis(100),
             line: String::new(),
@@ -83,10 +125,42 @@ impl Csv {
         self.rows
     }
 
+    /// Flushes and renames the file into place if it holds a row; otherwise removes the
+    /// temporary file and leaves the destination untouched.
+    pub fn close(mut self) -> Result<Closed> {
+        self.close_inner()
+    }
+
+    fn close_inner(&mut self) -> Result<Closed> {
+        let Some(out) = self.out.take() else {
+            return Ok(Closed::Discarded);
+        };
+        let sink = out
+            .into_inner()
+            .map_err(|e| MasterError::io(&self.path, e.into_error()))?;
+        match sink {
+            Sink::Stdout(_) => Ok(Closed::Kept { rows: self.rows }),
+            Sink::File(f) if self.rows > 0 => {
+                f.commit().map_err(|e| MasterError::io(&self.path, e))?;
+                Ok(Closed::Kept { rows: self.rows })
+            }
+            Sink::File(_) => Ok(Closed::Discarded),
+        }
+    }
+
     fn write_line(&mut self) -> Result<()> {
-        self.out
-            .write_all(self.line.as_bytes())
+        let out = self.out.as_mut().ok_or_else(|| {
+            MasterError::io(&self.path, std::io::Error::other("the file is closed"))
+        })?;
+        out.write_all(self.line.as_bytes())
             .map_err(|e| MasterError::io(&self.path, e))
+    }
+}
+
+impl Drop for Csv {
+    /// Keeps the rows written so far, as [`Csv::close`] does (errors cannot be reported here).
+    fn drop(&mut self) {
+        let _ = self.close_inner();
     }
 }
 
@@ -122,7 +196,10 @@ impl RowSink for Csv {
 
     fn finish(&mut self) -> Result<()> {
         self.last_flush = Instant::now();
-        self.out.flush().map_err(|e| MasterError::io(&self.path, e))
+        match self.out.as_mut() {
+            Some(out) => out.flush().map_err(|e| MasterError::io(&self.path, e)),
+            None => Ok(()),
+        }
     }
 }
 

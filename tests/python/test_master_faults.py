@@ -119,5 +119,90 @@ def test_bad_settings_leave_no_results_file(tmp_path):
         p = run_arcc("run", ssd, "--out", out, *args, check=False)
         assert p.returncode == 1, p.stderr
         assert message in p.stderr, p.stderr
-        assert "(no results were written)" in p.stderr
+        assert f"(no results were written; {out} was not touched)" in p.stderr
         assert not out.exists()
+
+
+def failing_before_first_row(tmp_path, out):
+    """Runs a system that fails before its first row (a refused step) writing to `out`; the
+    system lives in its own folder so that `out`'s folder holds only what the test put there."""
+    sysdir = tmp_path.parent / (tmp_path.name + "_system")
+    sysdir.mkdir(exist_ok=True)
+    ssd = write_ssd(sysdir, [("f", master_fmu("mt_faulty"))], [], stop=1.0, step=0.1)
+    p = run_arcc("run", ssd, "--out", out, "--step", "-0.1", check=False)
+    assert p.returncode == 1, p.stderr
+    return p.stderr
+
+
+def listing(d):
+    return sorted(x.name for x in d.iterdir())
+
+
+def test_failed_run_keeps_an_earlier_results_file(tmp_path):
+    """Issue 14, finding 1: a run that fails before its first row used to delete `--out`."""
+    out = tmp_path / "results.csv"
+    out.write_text(PREVIOUS)
+    before = listing(tmp_path)
+    err = failing_before_first_row(tmp_path, out)
+    assert f"(no results were written; {out} was not touched)" in err, err
+    assert out.read_text() == PREVIOUS
+    assert listing(tmp_path) == before, "no temporary sibling is left"
+
+
+def test_failed_run_keeps_a_symlink_and_its_target(tmp_path):
+    target = tmp_path / "target.csv"
+    target.write_text(PREVIOUS)
+    link = tmp_path / "link.csv"
+    link.symlink_to(target)
+    failing_before_first_row(tmp_path, link)
+    assert link.is_symlink() and target.read_text() == PREVIOUS
+
+
+def test_a_run_through_a_symlink_replaces_the_target_and_keeps_the_link(tmp_path):
+    target = tmp_path / "target.csv"
+    target.write_text(PREVIOUS)
+    link = tmp_path / "link.csv"
+    link.symlink_to(target)
+    ssd = write_ssd(tmp_path, [("f", master_fmu("mt_faulty"))], [], stop=0.3, step=0.1)
+    run_arcc("run", ssd, "--out", link)
+    assert link.is_symlink()
+    df = read_csv(target)
+    assert len(df) == 4 and df.dtype.names[0] == "time"
+
+
+@pytest.mark.parametrize("kind", ["directory", "fifo", "device", "dev_null"])
+def test_non_regular_out_is_refused_up_front_and_left_alone(tmp_path, kind):
+    """A directory, FIFO or device node as `--out` is refused before anything runs (renaming
+    over it would replace it): as root, `--out /dev/null` used to remove /dev/null."""
+    import os
+    import stat
+    ssd = write_ssd(tmp_path, [("f", master_fmu("mt_faulty"))], [], stop=0.3, step=0.1)
+    if kind == "directory":
+        out = tmp_path / "d"
+        out.mkdir()
+    elif kind == "fifo":
+        out = tmp_path / "f"
+        os.mkfifo(out)
+    elif kind == "device":
+        if os.geteuid() != 0:
+            pytest.skip("mknod of a character device needs root")
+        out = tmp_path / "null"
+        os.mknod(out, 0o666 | stat.S_IFCHR, os.makedev(1, 3))
+    else:
+        out = pathlib.Path("/dev/null")
+    mode = os.lstat(out).st_mode
+    before = listing(tmp_path)
+    word = {"directory": "a directory", "fifo": "a FIFO"}.get(kind, "a character device")
+    p = run_arcc("run", ssd, "--out", out, check=False)
+    assert p.returncode == 1, p.stderr
+    assert f"--out {out}: is {word}, not a regular file" in p.stderr, p.stderr
+    assert os.lstat(out).st_mode == mode
+    assert listing(tmp_path) == before
+
+
+def test_out_dash_writes_csv_to_stdout(tmp_path):
+    ssd = write_ssd(tmp_path, [("f", master_fmu("mt_faulty"))], [], stop=0.3, step=0.1)
+    p = run_arcc("run", ssd, "--out", "-")
+    lines = p.stdout.strip().splitlines()
+    assert lines[0].startswith("time,") and len(lines) == 5, p.stdout
+    assert "results in standard output" in p.stderr
