@@ -2,6 +2,7 @@
 //! constant-q), and the steering solution itself (one Newton iteration, and converged).
 //! Goals from issue 6: a step under 2 µs, a steering iteration under 20 µs.
 
+use arcc::constants::G0_M_S2;
 use arcc::guidance::conic::PlanarState;
 use arcc::guidance::phases::burnout_target;
 use arcc::guidance::steering::{self, ThrustProfile};
@@ -74,8 +75,8 @@ fn bench(c: &mut Criterion) {
     let target = burnout_target(&GuidanceParams::default());
     let thrust = ThrustProfile {
         a0_m_s2: 5.15e6 / 180e3,
-        exhaust_speed_m_s: 440.0 * 9.80665,
-        a_max_m_s2: 4.0 * 9.80665,
+        exhaust_speed_m_s: 440.0 * G0_M_S2,
+        a_max_m_s2: 4.0 * G0_M_S2,
     };
     let converged = steering::solve(&state, &target, &thrust, 200.0, 20);
     c.bench_function("steering: one Newton iteration", |b| {

@@ -11,11 +11,14 @@
 pub mod aero;
 pub mod atmosphere;
 pub mod cli;
+pub mod constants;
 pub mod dynamics;
 pub mod engine;
 pub mod fmi2;
+pub mod gasdynamics;
 pub mod guidance;
 pub mod master;
+pub mod numerics;
 pub mod packaging;
 pub mod plot;
 pub mod thermo;

@@ -87,8 +87,8 @@ fn van_driest_ii(re: f64, mach: f64, te: f64, tw: f64) -> f64 {
     let big_b = (1.0 + m) * te / tw - 1.0;
     let d = (big_b * big_b + 4.0 * big_a * big_a).sqrt();
     let f_c = m / (((2.0 * big_a * big_a - big_b) / d).asin() + (big_b / d).asin()).powi(2);
-    let mu_e_mu_w =
-        friction::sutherland_viscosity_pa_s(te) / friction::sutherland_viscosity_pa_s(tw);
+    let mu_e_mu_w = arcc::atmosphere::sutherland_viscosity_pa_s(te)
+        / arcc::atmosphere::sutherland_viscosity_pa_s(tw);
     karman_schoenherr(re * mu_e_mu_w / f_c) / f_c
 }
 
@@ -96,7 +96,8 @@ fn van_driest_ii(re: f64, mach: f64, te: f64, tw: f64) -> f64 {
 /// `T'/Te = 1 + 0.035 M² + 0.45 (Tw/Te − 1)`, with Kármán–Schoenherr at the reference state.
 fn sommer_short(re: f64, mach: f64, te: f64, tw: f64) -> f64 {
     let t = 1.0 + 0.035 * mach * mach + 0.45 * (tw / te - 1.0);
-    let mu = friction::sutherland_viscosity_pa_s(te) / friction::sutherland_viscosity_pa_s(te * t);
+    let mu = arcc::atmosphere::sutherland_viscosity_pa_s(te)
+        / arcc::atmosphere::sutherland_viscosity_pa_s(te * t);
     karman_schoenherr(re * mu / t) / t
 }
 

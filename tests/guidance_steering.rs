@@ -2,6 +2,7 @@
 //! (Newton: r̈ = −μ/r² + v_t²/r + a f_r, d(r v_t)/dt = r a f_θ), integrated by RK4 at 10 ms,
 //! arrives at its target; closed loop (re-solved every second) it arrives much closer.
 
+use arcc::constants::G0_M_S2;
 use arcc::dynamics::earth::GM_M3_S2;
 use arcc::guidance::conic::PlanarState;
 use arcc::guidance::phases::burnout_target;
@@ -61,8 +62,8 @@ fn setup() -> (PlanarState, BurnoutTarget, ThrustProfile) {
     let target = burnout_target(&GuidanceParams::default());
     let thrust = ThrustProfile {
         a0_m_s2: 5.15e6 / 180e3,
-        exhaust_speed_m_s: 440.0 * 9.80665,
-        a_max_m_s2: 4.0 * 9.80665,
+        exhaust_speed_m_s: 440.0 * G0_M_S2,
+        a_max_m_s2: 4.0 * G0_M_S2,
     };
     (state, target, thrust)
 }

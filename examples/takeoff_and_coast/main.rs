@@ -7,6 +7,7 @@
 //!
 //! Run: `cargo run --release --example takeoff_and_coast -- --out out`
 
+use arcc::constants::G0_M_S2;
 use arcc::dynamics::{Navigation, Vehicle, VehicleInputs, VehicleParams};
 use arcc::plot::{panels_svg, Panel};
 use std::io::Write;
@@ -36,7 +37,7 @@ fn demo_inputs(nav: &Navigation, t: f64) -> VehicleInputs {
     VehicleInputs {
         thrust_axial_n: if burning { 5.0e6 } else { 0.0 },
         propellant_flow_kg_s: if burning {
-            5.0e6 / (9.80665 * 430.0)
+            5.0e6 / (G0_M_S2 * 430.0)
         } else {
             0.0
         },

@@ -9,26 +9,18 @@
 //!   Inouye (AIAA J. 9, 1971) found the most accurate of the flat-plate theories against data
 //!   up to M 10; it maps the incompressible law through `F_c` and `F_Rx` (see
 //!   [`cf_compressible`]).
-//! * Viscosity: Sutherland's law with the USSA 1976 constants.
+//! * Viscosity: Sutherland's law with the USSA 1976 constants
+//!   ([`crate::atmosphere::sutherland_viscosity_pa_s`]).
 
-/// Sutherland constant β of USSA 1976 (kg/(m·s·K^0.5)).
-const SUTHERLAND_BETA: f64 = 1.458e-6;
-/// Sutherland temperature S of USSA 1976 (K).
-const SUTHERLAND_S_K: f64 = 110.4;
-/// Ratio of specific heats of air.
-const GAMMA_AIR: f64 = 1.4;
+use crate::atmosphere::sutherland_viscosity_pa_s;
+use crate::constants::GAMMA_AIR;
+
 /// Turbulent recovery factor, `Pr^(1/3)` with `Pr = 0.71` (Anderson, Hypersonic, §16.3).
 pub const RECOVERY_FACTOR_TURBULENT: f64 = 0.892;
 /// The lowest Reynolds number at which the turbulent law is applied; below it (the edge of
 /// space, where the dynamic pressure is negligible anyway) the coefficient is held constant so
 /// that it stays bounded.
 pub const REYNOLDS_MIN: f64 = 1.0e5;
-
-/// Dynamic viscosity of air by Sutherland's law (Pa·s), USSA 1976 constants.
-#[inline]
-pub fn sutherland_viscosity_pa_s(temperature_k: f64) -> f64 {
-    SUTHERLAND_BETA * temperature_k * temperature_k.sqrt() / (temperature_k + SUTHERLAND_S_K)
-}
 
 /// Incompressible turbulent mean skin-friction coefficient of a flat plate of Reynolds number
 /// `reynolds` (Prandtl–Schlichting). `reynolds` is clamped to [`REYNOLDS_MIN`] from below.

@@ -9,12 +9,12 @@
 //!   `Cp = (2/(γK²)) θ² [(1 − (γ−1)K/2)^(2γ/(γ−1)) − 1]`, down to the vacuum limit.
 //! * Newtonian theory (Anderson §3.2): `Cp = Cp_max sin²θ`, with `Cp_max = 2` (Newton) or the
 //!   stagnation value behind a normal shock (modified Newtonian, Lees), here from the Rayleigh
-//!   pitot formula. The vehicle uses it for the blunt nose cap (hemisphere, `CD = Cp_max/2`).
+//!   pitot formula ([`crate::gasdynamics::normal_shock::rayleigh_pitot_p02_p1`]). The vehicle
+//!   uses it for the blunt nose cap (hemisphere, `CD = Cp_max/2`).
 
 use super::AeroError;
-
-/// Ratio of specific heats of air.
-const GAMMA: f64 = 1.4;
+use crate::constants::GAMMA_AIR as GAMMA;
+use crate::gasdynamics::normal_shock::rayleigh_pitot_p02_p1;
 
 /// Newtonian pressure coefficient `Cp_max sin²θ` of a surface inclined by `theta_rad` to the
 /// flow (zero on shadowed surfaces, `θ ≤ 0`).
@@ -61,9 +61,7 @@ pub fn newtonian_flat_plate(alpha_rad: f64, cp_max: f64) -> Result<(f64, f64), A
 pub fn stagnation_cp_max(mach: f64) -> f64 {
     let m2 = mach * mach;
     let g = GAMMA;
-    let a = ((g + 1.0).powi(2) * m2 / (4.0 * g * m2 - 2.0 * (g - 1.0))).powf(g / (g - 1.0));
-    let p02_p1 = a * (1.0 - g + 2.0 * g * m2) / (g + 1.0);
-    (p02_p1 - 1.0) / (0.5 * g * m2)
+    (rayleigh_pitot_p02_p1(mach, g) - 1.0) / (0.5 * g * m2)
 }
 
 /// Surface pressure coefficient of a surface that turns the flow by `theta_rad` (compression

@@ -13,19 +13,13 @@
 //! (`θ = θ_max tanh(θ_j/θ_max)`), and the effect fades in as `p0e/p∞` rises from 1 to 2 (no
 //! plume can leave the nozzle below `p0e/p∞ = 1`).
 
+use crate::gasdynamics::isentropic::{mach_from_p0_p, p0_p};
+use crate::gasdynamics::prandtl_meyer_rad;
+
 /// Ratio of specific heats of the hot H2O-rich exhaust (frozen, mean over the expansion).
 pub const GAMMA_EXHAUST: f64 = 1.25;
 /// The smooth limit of the jet-boundary turning angle (rad), 20°.
 pub const JET_ANGLE_MAX_RAD: f64 = 0.349_065_850_398_865_9;
-
-/// Prandtl–Meyer function ν(M) (rad) for ratio of specific heats `gamma`, `mach ≥ 1`.
-#[inline]
-pub fn prandtl_meyer_rad(mach: f64, gamma: f64) -> f64 {
-    let m = mach.max(1.0);
-    let r = (gamma + 1.0) / (gamma - 1.0);
-    let s = (m * m - 1.0).sqrt();
-    r.sqrt() * (s / r.sqrt()).atan() - s.atan()
-}
 
 /// The jet boundary's initial turning angle (rad, outward positive) and the fade-in weight
 /// (0–1), for nozzle exit pressure ratio `p_e/p∞` and exit Mach `M_e`. No plume (both zero)
@@ -35,15 +29,13 @@ pub fn jet_boundary_angle(exit_pressure_ratio: f64, exit_mach: f64) -> (f64, f64
         return (0.0, 0.0);
     }
     let g = GAMMA_EXHAUST;
-    let e = (g - 1.0) / g;
-    let p0_ratio =
-        exit_pressure_ratio * (1.0 + 0.5 * (g - 1.0) * exit_mach * exit_mach).powf(1.0 / e);
+    let p0_ratio = exit_pressure_ratio * p0_p(exit_mach, g);
     let weight = super::smoothstep(p0_ratio - 1.0);
     if weight == 0.0 {
         return (0.0, 0.0);
     }
-    let mj2 = (2.0 / (g - 1.0)) * (p0_ratio.powf(e) - 1.0);
-    let mj = mj2.max(1.0).sqrt();
+    // weight > 0 means p0_ratio > 1, inside the inverse's domain.
+    let mj = mach_from_p0_p(p0_ratio, g).map_or(1.0, |m| m.max(1.0));
     let theta = prandtl_meyer_rad(mj, g) - prandtl_meyer_rad(exit_mach, g);
     (
         JET_ANGLE_MAX_RAD * (theta / JET_ANGLE_MAX_RAD).tanh(),
@@ -54,12 +46,6 @@ pub fn jet_boundary_angle(exit_pressure_ratio: f64, exit_mach: f64) -> (f64, f64
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn prandtl_meyer_air_mach_2() {
-        // Anderson, Modern Compressible Flow, table A.5: ν(2) = 26.38° for γ = 1.4.
-        assert!((prandtl_meyer_rad(2.0, 1.4).to_degrees() - 26.38).abs() < 0.01);
-    }
 
     #[test]
     fn matched_plume_does_not_turn() {

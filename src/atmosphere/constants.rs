@@ -1,10 +1,10 @@
 //! Adopted constants of the U.S. Standard Atmosphere 1976 (NOAA-S/T 76-1562, Part 1).
 //!
 //! The standard works in kilomoles; so does this module internally. Values are the standard's,
-//! not CODATA's, so that the tables are reproduced.
+//! not CODATA's, so that the tables are reproduced. Standard gravity g0 and γ = 1.4, which the
+//! standard shares with the rest of the core, come from [`crate::constants`].
 
-/// Standard sea-level gravity g0 (m/s²).
-pub const G0_M_S2: f64 = 9.80665;
+pub use crate::constants::G0_M_S2;
 /// Effective Earth radius r0 for geopotential altitude (m).
 pub const R0_M: f64 = 6_356_766.0;
 /// Universal gas constant R* (J/(kmol·K)).
@@ -15,8 +15,7 @@ pub const M0_KG_KMOL: f64 = 28.9644;
 pub const BOLTZMANN_J_K: f64 = 1.380_622e-23;
 /// Avogadro constant N_A (1/kmol).
 pub const AVOGADRO_PER_KMOL: f64 = 6.022_169e26;
-/// Ratio of specific heats γ used for the speed of sound.
-pub const GAMMA: f64 = 1.4;
+use crate::constants::GAMMA_AIR;
 /// Sutherland constant β (kg/(s·m·K^½)).
 pub const SUTHERLAND_BETA: f64 = 1.458e-6;
 /// Sutherland temperature S (K).
@@ -44,10 +43,12 @@ pub fn gravity_m_s2(z_m: f64) -> f64 {
 /// (kg/kmol).
 #[inline]
 pub fn speed_of_sound_m_s(temperature_k: f64, molar_mass_kg_kmol: f64) -> f64 {
-    (GAMMA * R_STAR_J_KMOL_K * temperature_k / molar_mass_kg_kmol).sqrt()
+    (GAMMA_AIR * R_STAR_J_KMOL_K * temperature_k / molar_mass_kg_kmol).sqrt()
 }
 
-/// Dynamic viscosity by Sutherland's law β T^{3/2} / (T + S) (Pa·s).
+/// Dynamic viscosity of air by Sutherland's law β T^{3/2} / (T + S) (Pa·s), with the USSA 1976
+/// constants (NOAA-S/T 76-1562, eq. 51); the one definition, used by the aerodynamics' skin
+/// friction too.
 #[inline]
 pub fn sutherland_viscosity_pa_s(temperature_k: f64) -> f64 {
     SUTHERLAND_BETA * temperature_k * temperature_k.sqrt() / (temperature_k + SUTHERLAND_S_K)

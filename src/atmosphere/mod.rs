@@ -31,8 +31,8 @@ mod upper_table;
 mod upper_temperature;
 
 pub use constants::{
-    gravity_m_s2, AVOGADRO_PER_KMOL, BOLTZMANN_J_K, G0_M_S2, M0_KG_KMOL, R0_M, R_STAR_J_KMOL_K,
-    Z7_M, Z_MAX_M, Z_MIN_M,
+    gravity_m_s2, sutherland_viscosity_pa_s, AVOGADRO_PER_KMOL, BOLTZMANN_J_K, M0_KG_KMOL, R0_M,
+    R_STAR_J_KMOL_K, Z7_M, Z_MAX_M, Z_MIN_M,
 };
 pub use error::AtmosphereError;
 pub use lower::geopotential_m;

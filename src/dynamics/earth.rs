@@ -19,8 +19,6 @@ pub const ROTATION_RATE_RAD_S: f64 = 7.292_115e-5;
 pub const J2: f64 = 1.082_629_821_313_3e-3;
 /// Mean radius R1 = (2a + b)/3 (m), used for great-circle downrange.
 pub const MEAN_RADIUS_M: f64 = 6_371_008.771_4;
-/// Standard gravity g0 (m/s²), for load factors (CGPM 1901).
-pub const STANDARD_GRAVITY_M_S2: f64 = 9.806_65;
 
 /// Geodetic coordinates on WGS-84.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -1,12 +1,13 @@
 //! The navigation outputs of the vehicle: position, velocity, attitude, air data, mass and
 //! orbit, all computed from the state (never from the inputs of the current step).
 
-use super::earth::{great_circle_m, STANDARD_GRAVITY_M_S2};
+use super::earth::great_circle_m;
 use super::frames::LocalFrame;
 use super::ground;
 use super::orbit;
 use super::vehicle::{earth_angle_rad, Mode, Vehicle};
 use crate::atmosphere::{ussa1976_extended, AtmosphereError};
+use crate::constants::G0_M_S2;
 use serde::Serialize;
 
 /// Everything the vehicle publishes; the field names are the FMU's output names.
@@ -136,7 +137,7 @@ impl Vehicle {
             periapsis_altitude_m: el.periapsis_altitude_m,
             inclination_rad: el.inclination_rad,
             specific_energy_j_kg: el.specific_energy_j_kg,
-            load_factor: specific_force_n / (self.mass_kg * STANDARD_GRAVITY_M_S2),
+            load_factor: specific_force_n / (self.mass_kg * G0_M_S2),
             position_eci_x_m: r.x,
             position_eci_y_m: r.y,
             position_eci_z_m: r.z,

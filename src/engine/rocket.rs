@@ -10,11 +10,10 @@
 //! ṁ = pc A*/c*, the thrust F = Cf,vac pc A* − p∞ Ae (Sutton & Biblarz, *Rocket Propulsion
 //! Elements*, 9th ed., eq. 3-30 and 3-32), floored at zero.
 
+use crate::constants::G0_M_S2;
 use crate::thermo::{rocket_performance, RocketInput, ThermoError};
 use serde::{Deserialize, Serialize};
 
-/// Standard gravity for specific impulse (m/s²).
-const G0_M_S2: f64 = 9.806_65;
 /// The O/F grid of the performance table.
 const OF_MIN: f64 = 3.0;
 const OF_MAX: f64 = 8.0;

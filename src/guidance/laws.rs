@@ -3,7 +3,8 @@
 //! the throttle limits.
 
 use super::params::GuidanceParams;
-use crate::dynamics::earth::{EQUATORIAL_RADIUS_M, GM_M3_S2, STANDARD_GRAVITY_M_S2};
+use crate::constants::G0_M_S2;
+use crate::dynamics::earth::{EQUATORIAL_RADIUS_M, GM_M3_S2};
 
 /// Gas constant of dry air (J/(kg·K)), USSA 1976.
 const R_AIR_J_KG_K: f64 = 287.053;
@@ -29,7 +30,7 @@ pub struct AirState {
 /// normal load factor limit through the lift model L = q (S CLα) α.
 pub fn alpha_limit_rad(p: &GuidanceParams, s: &AirState) -> f64 {
     let lift_per_rad = (s.q_pa * p.lift_slope_area_m2_rad).max(1e-9);
-    let n_limit = p.max_normal_load_factor * s.mass_kg * STANDARD_GRAVITY_M_S2 / lift_per_rad;
+    let n_limit = p.max_normal_load_factor * s.mass_kg * G0_M_S2 / lift_per_rad;
     p.max_alpha_rad.min(n_limit)
 }
 
@@ -56,7 +57,7 @@ pub fn flight_path_pitch(p: &GuidanceParams, s: &AirState, gamma_cmd_rad: f64) -
 /// Density scale height of an isothermal layer R T / g₀ (m); the q loop's feedback absorbs
 /// the lapse-rate correction.
 pub fn scale_height_m(temperature_k: f64) -> f64 {
-    R_AIR_J_KG_K * temperature_k.max(150.0) / STANDARD_GRAVITY_M_S2
+    R_AIR_J_KG_K * temperature_k.max(150.0) / G0_M_S2
 }
 
 /// The flight-path angle that holds the dynamic pressure: with q = ½ρV² and ρ ∝ e^(−h/H),
@@ -90,7 +91,7 @@ pub fn load_limited_throttle(p: &GuidanceParams, full_thrust_n: f64, mass_kg: f6
     if full_thrust_n <= 0.0 {
         return 1.0;
     }
-    (p.max_axial_load_factor * STANDARD_GRAVITY_M_S2 * mass_kg / full_thrust_n).clamp(0.0, 1.0)
+    (p.max_axial_load_factor * G0_M_S2 * mass_kg / full_thrust_n).clamp(0.0, 1.0)
 }
 
 /// Throttle factor that bleeds thrust when the dynamic pressure exceeds `q_hold_pa`

@@ -148,8 +148,7 @@ impl Guidance {
             self.full_thrust_n = inp.thrust_axial_n / throttle;
         }
         if inp.specific_impulse_s > 0.0 {
-            self.exhaust_speed_m_s =
-                inp.specific_impulse_s * crate::dynamics::earth::STANDARD_GRAVITY_M_S2;
+            self.exhaust_speed_m_s = inp.specific_impulse_s * crate::constants::G0_M_S2;
         }
         if self.last_speed_m_s >= 0.0 {
             let raw = (inp.speed_m_s - self.last_speed_m_s) / step_s;

@@ -17,7 +17,8 @@ use super::conic::{self, PlanarState};
 use super::laws::{self, AirState};
 use super::steering::{self, BurnoutTarget, ThrustProfile};
 use super::{Guidance, GuidanceInputs, GuidanceParams, Phase};
-use crate::dynamics::earth::{EQUATORIAL_RADIUS_M, GM_M3_S2, STANDARD_GRAVITY_M_S2};
+use crate::constants::G0_M_S2;
+use crate::dynamics::earth::{EQUATORIAL_RADIUS_M, GM_M3_S2};
 use nalgebra::Vector3;
 
 /// Rate of the pitch ramp in the rotation (rad/s): 3°/s.
@@ -330,7 +331,7 @@ fn ascent(
                 } else {
                     4300.0
                 },
-                a_max_m_s2: p.max_axial_load_factor * STANDARD_GRAVITY_M_S2,
+                a_max_m_s2: p.max_axial_load_factor * G0_M_S2,
             };
             let target = burnout_target(&p);
             let guess = match g.steering {

@@ -3,7 +3,8 @@
 
 use super::data::{N_SPECIES, SPECIES};
 use super::error::{positive, ThermoError};
-use super::species::{molar_masses_kg_mol, species_index, N_ELEMENTS, P_REF_PA, R_J_MOL_K};
+use super::species::{molar_masses_kg_mol, species_index, N_ELEMENTS, P_REF_PA};
+use crate::constants::R_UNIVERSAL_J_MOL_K;
 
 /// Amounts of each species (any consistent unit: mol, mol/kg, or mole fractions).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -191,10 +192,10 @@ pub(crate) fn frozen_properties(n: &[f64; N_SPECIES], t_k: f64, p_pa: f64) -> Fr
             s_r += nj * (st.s_r - (nj / n_sum).ln() - ln_p);
         }
     }
-    let cp = cp_r * R_J_MOL_K;
-    let h = h_rt * R_J_MOL_K * t_k;
-    let s = s_r * R_J_MOL_K;
-    let gamma = cp / (cp - n_sum * R_J_MOL_K);
+    let cp = cp_r * R_UNIVERSAL_J_MOL_K;
+    let h = h_rt * R_UNIVERSAL_J_MOL_K * t_k;
+    let s = s_r * R_UNIVERSAL_J_MOL_K;
+    let gamma = cp / (cp - n_sum * R_UNIVERSAL_J_MOL_K);
     let m = 1.0 / n_sum;
     FrozenProperties {
         temperature_k: t_k,
@@ -205,8 +206,8 @@ pub(crate) fn frozen_properties(n: &[f64; N_SPECIES], t_k: f64, p_pa: f64) -> Fr
         entropy_j_kg_k: s,
         gibbs_j_kg: h - t_k * s,
         gamma,
-        speed_of_sound_m_s: (gamma * R_J_MOL_K * t_k / m).sqrt(),
-        density_kg_m3: p_pa * m / (R_J_MOL_K * t_k),
+        speed_of_sound_m_s: (gamma * R_UNIVERSAL_J_MOL_K * t_k / m).sqrt(),
+        density_kg_m3: p_pa * m / (R_UNIVERSAL_J_MOL_K * t_k),
     }
 }
 

@@ -3,7 +3,8 @@
 use super::data::SPECIES;
 use super::error::ThermoError;
 use super::mixture::ElementBudget;
-use super::species::{species_index, R_J_MOL_K};
+use super::species::species_index;
+use crate::constants::R_UNIVERSAL_J_MOL_K;
 
 /// One propellant: a species of the table fed at a given molar enthalpy.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -48,7 +49,7 @@ impl Propellant {
         Ok(Propellant {
             name: SPECIES[species].name,
             species,
-            enthalpy_j_mol: SPECIES[species].standard(t).h_rt * R_J_MOL_K * t,
+            enthalpy_j_mol: SPECIES[species].standard(t).h_rt * R_UNIVERSAL_J_MOL_K * t,
             temperature_k: t,
         })
     }

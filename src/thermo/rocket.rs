@@ -8,9 +8,8 @@ use super::equilibrium::{equilibrium_hp, equilibrium_sp, frozen_sp, EquilibriumS
 use super::error::{positive, ThermoError};
 use super::mixture::ElementBudget;
 use super::propellants::{Propellant, LH2, LO2};
+use crate::constants::G0_M_S2;
 
-/// Standard gravity, m/s2 (CGPM 1901), for Isp in seconds.
-pub const G0_M_S2: f64 = 9.806_65;
 /// Sea-level pressure, Pa (U.S. Standard Atmosphere 1976).
 pub const SEA_LEVEL_PA: f64 = 101_325.0;
 

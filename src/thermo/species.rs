@@ -3,9 +3,6 @@
 use super::data::{N_SPECIES, SPECIES};
 use super::error::ThermoError;
 
-/// Universal gas constant, J/(mol K) (CODATA 2018, exact).
-pub const R_J_MOL_K: f64 = 8.314_462_618;
-
 /// Reference pressure of the polynomial fits, Pa (1 atm, the GRI-Mech/CHEMKIN standard state).
 pub const P_REF_PA: f64 = 101_325.0;
 

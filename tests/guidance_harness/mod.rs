@@ -5,7 +5,7 @@
 //! state at t_k act over [t_{k+1}, t_{k+2}].
 #![allow(dead_code)]
 
-use arcc::dynamics::earth::STANDARD_GRAVITY_M_S2;
+use arcc::constants::G0_M_S2;
 use arcc::dynamics::{Navigation, Vehicle, VehicleInputs, VehicleParams};
 use arcc::guidance::{Guidance, GuidanceInputs, GuidanceOutputs, GuidanceParams, Phase};
 
@@ -40,7 +40,7 @@ impl Default for TestVehicle {
         // ideal Δv 9.9 km/s) needs to reach orbit; the 100 t dry mass of the VehicleParams
         // default gives only 5.4 km/s without airbreathing. T/W = 1.5 at 350 t.
         Self {
-            thrust_n: 1.5 * 350e3 * STANDARD_GRAVITY_M_S2,
+            thrust_n: 1.5 * 350e3 * G0_M_S2,
             isp_s: 440.0,
             dry_mass_kg: 35e3,
             propellant_kg: 315e3,
@@ -73,7 +73,7 @@ impl TestVehicle {
             return (0.0, 0.0);
         }
         let t = self.thrust_n * throttle.clamp(0.0, 1.0);
-        (t, t / (self.isp_s * STANDARD_GRAVITY_M_S2))
+        (t, t / (self.isp_s * G0_M_S2))
     }
 
     /// Lift, drag and pitching moment (N, N, N·m) with the elevon at `elevon_rad`.

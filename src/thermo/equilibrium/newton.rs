@@ -12,7 +12,8 @@
 
 use super::super::data::{N_SPECIES, SPECIES};
 use super::super::error::ThermoError;
-use super::super::species::{N_ELEMENTS, P_REF_PA, R_J_MOL_K};
+use super::super::species::{N_ELEMENTS, P_REF_PA};
+use crate::constants::R_UNIVERSAL_J_MOL_K;
 use nalgebra::{SMatrix, SVector};
 
 /// The padded Newton matrix: rows 0..4 elements, 4 total moles, 5 temperature.
@@ -196,13 +197,13 @@ pub(crate) fn iterate(
                 g[(ROW_N, ROW_T)] = sum_nh;
                 g[(ROW_T, ROW_N)] = row_t_n;
                 g[(ROW_T, ROW_T)] = row_t_t;
-                rhs[ROW_T] = h0 / (R_J_MOL_K * t) - sum_nh + rhs_t;
+                rhs[ROW_T] = h0 / (R_UNIVERSAL_J_MOL_K * t) - sum_nh + rhs_t;
             }
             Constraint::Sp(s0) => {
                 g[(ROW_N, ROW_T)] = sum_nh;
                 g[(ROW_T, ROW_N)] = row_t_n;
                 g[(ROW_T, ROW_T)] = row_t_t;
-                rhs[ROW_T] = s0 / R_J_MOL_K - row_t_n + n - n_sum + rhs_t;
+                rhs[ROW_T] = s0 / R_UNIVERSAL_J_MOL_K - row_t_n + n - n_sum + rhs_t;
             }
         }
         let x = g.lu().solve(&rhs).ok_or(ThermoError::Singular {

@@ -6,8 +6,9 @@
 
 use super::super::data::{N_SPECIES, SPECIES};
 use super::super::mixture::{frozen_properties, ElementBudget};
-use super::super::species::{species_names, N_ELEMENTS, R_J_MOL_K};
+use super::super::species::{species_names, N_ELEMENTS};
 use super::newton::{Active, Iterate, Mat, Vec6, ROW_N, ROW_T};
+use crate::constants::R_UNIVERSAL_J_MOL_K;
 use std::collections::BTreeMap;
 
 /// A gas mixture state: composition, T, p and its frozen and equilibrium properties.
@@ -79,10 +80,10 @@ impl EquilibriumState {
         let (cp, dlnv_dlnt, dlnv_dlnp) = if equilibrium {
             derivatives(&n, active, t_k)
         } else {
-            (f.cp_j_kg_k / R_J_MOL_K, 1.0, -1.0)
+            (f.cp_j_kg_k / R_UNIVERSAL_J_MOL_K, 1.0, -1.0)
         };
-        let cp_j_kg_k = cp * R_J_MOL_K;
-        let cv = cp_j_kg_k + n_sum * R_J_MOL_K * dlnv_dlnt * dlnv_dlnt / dlnv_dlnp;
+        let cp_j_kg_k = cp * R_UNIVERSAL_J_MOL_K;
+        let cv = cp_j_kg_k + n_sum * R_UNIVERSAL_J_MOL_K * dlnv_dlnt * dlnv_dlnt / dlnv_dlnp;
         let gamma = -(cp_j_kg_k / cv) / dlnv_dlnp;
         EquilibriumState {
             temperature_k: t_k,
@@ -92,7 +93,7 @@ impl EquilibriumState {
             gamma_frozen: f.gamma,
             cp_j_kg_k,
             cp_frozen_j_kg_k: f.cp_j_kg_k,
-            speed_of_sound_m_s: (gamma * n_sum * R_J_MOL_K * t_k).sqrt(),
+            speed_of_sound_m_s: (gamma * n_sum * R_UNIVERSAL_J_MOL_K * t_k).sqrt(),
             speed_of_sound_frozen_m_s: f.speed_of_sound_m_s,
             enthalpy_j_kg: f.enthalpy_j_kg,
             entropy_j_kg_k: f.entropy_j_kg_k,

@@ -1,11 +1,9 @@
 //! Test FMU `mt_point_mass`: vertical flight of a point mass under thrust and constant
 //! gravity, exact for inputs held over the step. Outputs depend on the state only.
 
+use arcc::constants::G0_M_S2;
 use arcc::fmi2::{Model, ModelError, Values, Variable};
 use serde::{Deserialize, Serialize};
-
-/// Standard gravity (m/s2), CGPM 1901.
-const G0_M_S2: f64 = 9.80665;
 
 arcc::fmi2_variables! {
     force_n: Real, Input, Continuous, "N", start Some(0.0), "Upward force";
