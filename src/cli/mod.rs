@@ -6,6 +6,7 @@ use clap::{Parser, Subcommand};
 mod aero;
 mod atmosphere;
 mod check;
+mod engine;
 mod equilibrium;
 mod guidance;
 mod inspect;
@@ -35,6 +36,8 @@ pub enum Command {
     Atmosphere(atmosphere::Args),
     /// LO2/LH2 rocket performance: chamber, throat, exit, c*, Cf and Isp.
     Rocket(rocket::Args),
+    /// The ARCC engine at one flight condition: stations, thrust, Isp, air flow, phase.
+    Engine(engine::Args),
     /// Chemical equilibrium of an H/O/N/Ar mixture at (T,p), (h,p) or (s,p).
     Equilibrium(equilibrium::Args),
     /// Run the guidance core over scripted navigation inputs from a CSV file.
@@ -56,6 +59,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Aero(a) => aero::run(a),
         Command::Atmosphere(a) => atmosphere::run(a),
         Command::Rocket(a) => rocket::run(a),
+        Command::Engine(a) => engine::run(a),
         Command::Equilibrium(a) => equilibrium::run(a),
         Command::Guidance(a) => guidance::run(a),
         Command::Run(a) => run::run(*a),

@@ -1,0 +1,153 @@
+//! `arcc engine`: the ARCC engine with the default geometry at one flight condition: the
+//! station table, thrust, Isp, air flow, augmentation, the active constraint and the phase.
+
+use crate::engine::arcc::{ArccInputs, ArccOutputs, Warm};
+use crate::engine::{ArccEngine, ArccParams};
+
+/// Arguments of `arcc engine`.
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    /// Flight Mach number.
+    #[arg(long)]
+    pub mach: f64,
+    /// Geometric altitude (m), for the USSA 1976 ambient state.
+    #[arg(long, conflicts_with = "q_pa", required_unless_present = "q_pa")]
+    pub altitude_m: Option<f64>,
+    /// Or the dynamic pressure (Pa): the altitude on the USSA 1976 where q∞ = ½γp∞M² holds.
+    #[arg(long)]
+    pub q_pa: Option<f64>,
+    /// Throttle, 0–1.
+    #[arg(long, default_value_t = 1.0)]
+    pub throttle: f64,
+    /// Angle of attack (deg).
+    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
+    pub alpha_deg: f64,
+    /// Rocket O/F.
+    #[arg(long, default_value_t = 6.0)]
+    pub of: f64,
+    /// Overall equivalence ratio of the air with all the hydrogen.
+    #[arg(long, default_value_t = 1.0)]
+    pub duct_phi: f64,
+    /// Print one JSON object instead of text.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// The JSON object of `--json`: the flight condition and the engine's own outputs.
+#[derive(Debug, serde::Serialize)]
+struct Output {
+    altitude_m: f64,
+    inputs: ArccInputs,
+    #[serde(flatten)]
+    outputs: ArccOutputs,
+}
+
+/// The altitude (m) at which ½ γ p(h) M² = q on the USSA 1976.
+pub fn altitude_for_q(mach: f64, q_pa: f64) -> anyhow::Result<f64> {
+    anyhow::ensure!(
+        mach > 0.0 && q_pa > 0.0,
+        "--q-pa needs a positive Mach and q"
+    );
+    let q_at = |h: f64| {
+        crate::atmosphere::ussa1976(h)
+            .map(|s| 0.5 * 1.4 * s.pressure_pa * mach * mach)
+            .unwrap_or(0.0)
+    };
+    let root = crate::numerics::brent(|h| (q_at(h) / q_pa).ln(), -4000.0, 150_000.0, 1e-6, 200)
+        .map_err(|e| anyhow::anyhow!("no altitude gives q = {q_pa} Pa at M {mach}: {e}"))?;
+    Ok(root.x)
+}
+
+/// Runs `arcc engine`.
+pub fn run(a: Args) -> anyhow::Result<()> {
+    let h = match (a.altitude_m, a.q_pa) {
+        (Some(h), _) => h,
+        (None, Some(q)) => altitude_for_q(a.mach, q)?,
+        (None, None) => anyhow::bail!("give --altitude-m or --q-pa"),
+    };
+    let atm = crate::atmosphere::ussa1976(h)?;
+    let inputs = ArccInputs {
+        mach: a.mach,
+        ambient_pressure_pa: atm.pressure_pa,
+        ambient_temperature_k: atm.temperature_k,
+        alpha_rad: a.alpha_deg.to_radians(),
+        throttle: a.throttle,
+        mixture_ratio: a.of,
+        duct_equivalence_ratio: a.duct_phi,
+    };
+    let engine = ArccEngine::new(ArccParams::DEFAULT)?;
+    let outputs = engine.evaluate(&inputs, &mut Warm::default())?;
+    if a.json {
+        let out = Output {
+            altitude_m: h,
+            inputs,
+            outputs,
+        };
+        println!("{}", serde_json::to_string(&out)?);
+    } else {
+        print!("{}", text(h, &inputs, &outputs));
+    }
+    Ok(())
+}
+
+fn text(h: f64, x: &ArccInputs, o: &ArccOutputs) -> String {
+    let mut s = format!(
+        "ARCC engine, default geometry: M {} at {h:.1} m (p {:.1} Pa, T {:.2} K), alpha {:.2} deg, \
+         throttle {}, O/F {}, duct phi {}\n\
+         phase {:?} ({:?})\n\
+         thrust          {:>14.1} N      normal force {:.1} N, moment {:.1} N.m\n\
+         Isp             {:>14.2} s      (all propellant {:.3} kg/s: LOX {:.3}, LH2 {:.3})\n\
+         air flow        {:>14.3} kg/s   specific thrust {:.1} N.s/kg\n\
+         augmentation    {:>14.4}        (over the rockets alone at this p)\n\
+         efficiencies    eta_p {:.4}  eta_th {:.4}  eta_j {:.4}\n\n\
+         {:<9} {:>12} {:>9} {:>8} {:>9} {:>10} {:>9}  major species\n",
+        x.mach,
+        x.ambient_pressure_pa,
+        x.ambient_temperature_k,
+        x.alpha_rad.to_degrees(),
+        x.throttle,
+        x.mixture_ratio,
+        x.duct_equivalence_ratio,
+        o.operating_phase,
+        o.constraint,
+        o.thrust_axial_n,
+        o.thrust_normal_n,
+        o.thrust_moment_nm,
+        o.specific_impulse_s,
+        o.propellant_flow_kg_s,
+        o.lox_flow_kg_s,
+        o.lh2_flow_kg_s,
+        o.air_flow_kg_s,
+        o.specific_thrust_air_n_s_kg,
+        o.thrust_augmentation,
+        o.propulsive_efficiency,
+        o.thermal_efficiency,
+        o.jet_efficiency,
+        "station",
+        "p (Pa)",
+        "T (K)",
+        "M",
+        "V (m/s)",
+        "mdot kg/s",
+        "A (m2)",
+    );
+    for st in o.stations.iter().filter(|st| !st.name.is_empty()) {
+        let species: Vec<String> = st
+            .major_species
+            .iter()
+            .map(|(n, x)| format!("{n} {x:.3}"))
+            .collect();
+        s += &format!(
+            "{:<9} {:>12.1} {:>9.1} {:>8.3} {:>9.1} {:>10.2} {:>9.3}  {}\n",
+            st.name,
+            st.p_pa,
+            st.t_k,
+            st.mach,
+            st.v_m_s,
+            st.mass_flow_kg_s,
+            st.area_m2,
+            species.join(", ")
+        );
+    }
+    s
+}

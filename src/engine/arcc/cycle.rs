@@ -1,0 +1,205 @@
+//! Closing the cycle: one unknown and one condition per phase (ENGINE-DESIGN.md §3), each a
+//! bracketed Brent root ([`crate::numerics::brent`]). A phase exists when its root exists.
+//!
+//! | phase | unknown | condition |
+//! |---|---|---|
+//! | scram | none (air = the started capture, supersonic 1 → 5) | the burner does not choke; if it would, the duct fuel is cut back until it does not (dual-mode limit) |
+//! | ram | the air's total pressure behind the isolator's shock train, between the normal-shock and the ramp-shock value (air = the started capture) | thermal choking at the burner exit, M5 = 1 |
+//! | ejector | the entrained air flow, up to the Fabri limit, the struts' choking and the capture | the burned flow leaves the duct: p5 = p∞ with M5 < 1, or M5 = 1 |
+//! | rocket | none | no air: q∞ below `airbreathing_q_min_pa`, or no other phase closes |
+//!
+//! The phases are tried fastest first; the phase of the previous call is tried first of all
+//! and kept while it closes (the hysteresis: a phase ends only when its solution stops
+//! existing, so the engine does not chatter between two phases on consecutive steps).
+
+use super::duct::{solve, DuctInputs, DuctSolution};
+use super::gas::Branch;
+use super::inlet::InletState;
+use super::{ArccError, EjectorConstraint};
+use crate::engine::OperatingPhase;
+use crate::thermo::EquilibriumState;
+
+/// Brent tolerance on the air flow, relative to its bracket (1e-10: far below the 1e-6 at
+/// which thrust changes are visible, and a few iterations more than 1e-6).
+const REL_TOL: f64 = 1e-10;
+/// Iteration cap of the closures' root-finds (Brent needs about 10–40 here).
+const MAX_ITER: usize = 100;
+
+/// A closed cycle.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Closed {
+    /// The phase that closed.
+    pub phase: OperatingPhase,
+    /// The duct's stations.
+    pub duct: DuctSolution,
+    /// Which constraint set the air flow.
+    pub constraint: EjectorConstraint,
+}
+
+fn is_choke(e: &ArccError) -> bool {
+    matches!(e, ArccError::Choked { .. } | ArccError::ThermalChoke { .. })
+}
+
+/// Scram: the started capture, supersonic throughout.
+pub fn scram(
+    d: &DuctInputs,
+    inlet: &InletState,
+    warm: &mut Option<EquilibriumState>,
+) -> Result<Option<Closed>, ArccError> {
+    let Some(s) = inlet.started else {
+        return Ok(None);
+    };
+    if s.flow.mach() <= 1.0 {
+        return Ok(None);
+    }
+    let air = s.flow.mass_flow_kg_s;
+    let run = |scale: f64, warm: &mut Option<EquilibriumState>| {
+        solve(d, air, s.p0_pa, Branch::Supersonic, scale, warm)
+    };
+    match run(1.0, warm) {
+        Ok(duct) => {
+            return Ok(Some(Closed {
+                phase: OperatingPhase::Scram,
+                duct,
+                constraint: EjectorConstraint::Capture,
+            }))
+        }
+        Err(e) if is_choke(&e) => {}
+        Err(e) => return Err(e),
+    }
+    // Dual-mode limit: the most duct fuel that does not choke the burner.
+    let zero = match run(0.0, warm) {
+        Ok(d0) => d0,
+        Err(e) if is_choke(&e) => return Ok(None),
+        Err(e) => return Err(e),
+    };
+    let (mut lo, mut hi, mut best) = (0.0, 1.0, zero);
+    for _ in 0..30 {
+        let mid = 0.5 * (lo + hi);
+        match run(mid, warm) {
+            Ok(dm) => {
+                lo = mid;
+                best = dm;
+            }
+            Err(e) if is_choke(&e) => hi = mid,
+            Err(e) => return Err(e),
+        }
+    }
+    Ok(Some(Closed {
+        phase: OperatingPhase::Scram,
+        duct: best,
+        constraint: EjectorConstraint::FuelLimited,
+    }))
+}
+
+/// Ram: the started capture, subsonic burning, thermally choked at station 5.
+pub fn ram(
+    d: &DuctInputs,
+    inlet: &InletState,
+    warm: &mut Option<EquilibriumState>,
+) -> Result<Option<Closed>, ArccError> {
+    let Some(s) = inlet.started else {
+        return Ok(None);
+    };
+    let air = s.flow.mass_flow_kg_s;
+    let m1 = s.flow.mach();
+    let p0_ns = if m1 > 1.0 {
+        let ns = crate::gasdynamics::normal_shock(m1, crate::constants::GAMMA_AIR)?;
+        s.p0_pa * ns.p02_p01
+    } else {
+        s.p0_pa
+    };
+    let mut residual = |p0: f64| match solve(d, air, p0, Branch::Subsonic, 1.0, warm) {
+        Ok(duct) => duct.margin,
+        Err(ArccError::ThermalChoke { margin }) => margin,
+        Err(e) if is_choke(&e) => -1.0,
+        Err(_) => f64::NAN,
+    };
+    let (r_lo, r_hi) = (residual(p0_ns), residual(s.p0_pa));
+    if !(r_lo.is_finite() && r_hi.is_finite()) || r_hi < 0.0 || r_lo > 0.0 {
+        return Ok(None); // unstarted (r_hi < 0) or the shock train is swallowed (r_lo > 0)
+    }
+    let root = crate::numerics::brent(&mut residual, p0_ns, s.p0_pa, REL_TOL * s.p0_pa, MAX_ITER)?;
+    // The root may sit on the choked side by a rounding: take the nearest unchoked point.
+    let p0 = (root.x * (1.0 + 1e-9)).min(s.p0_pa);
+    let duct = solve(d, air, p0, Branch::Subsonic, 1.0, warm)?;
+    Ok(Some(Closed {
+        phase: OperatingPhase::Ram,
+        duct,
+        constraint: EjectorConstraint::ThermalChoke,
+    }))
+}
+
+/// Ejector: the entrained air flow that lets the burned flow leave the duct.
+pub fn ejector(
+    d: &DuctInputs,
+    inlet: &InletState,
+    p_inf_pa: f64,
+    warm: &mut Option<EquilibriumState>,
+) -> Result<Option<Closed>, ArccError> {
+    let p0 = inlet.p0_unstarted_pa;
+    // Upper bound of the air flow: what the duct can pass beside the struts at all (sonic
+    // air in the whole passage), and what the lip can see.
+    let passage = d.params.strut_passage_area_m2();
+    let sonic = super::gas::Flow {
+        gas: d.air_at_1.gas,
+        t_k: d.air_t0_k,
+        p_pa: p0,
+        v_m_s: 0.0,
+        mass_flow_kg_s: 1.0,
+    }
+    .sonic()?;
+    let choke_kg_s = passage / sonic.area_m2();
+    let (mut upper, mut cap) = (choke_kg_s, EjectorConstraint::StrutChoke);
+    let started_capture = inlet.started.map(|s| s.flow.mass_flow_kg_s);
+    let capture = started_capture.unwrap_or(inlet.capture_max_kg_s);
+    if capture < upper {
+        (upper, cap) = (capture, EjectorConstraint::Capture);
+    }
+    let mut residual = |air: f64| match solve(d, air, p0, Branch::Subsonic, 1.0, warm) {
+        Ok(duct) if duct.burned_5.mach() < 1.0 => duct.burned_5.p_pa / p_inf_pa - 1.0,
+        Ok(_) => -1.0,
+        Err(e) if is_choke(&e) => -1.0,
+        Err(_) => f64::NAN,
+    };
+    let lo = upper * 1e-4;
+    let (r_lo, r_hi) = (residual(lo), residual(upper * (1.0 - 1e-9)));
+    if r_lo.is_nan() || r_lo <= 0.0 {
+        return Ok(None); // not even a trickle of air leaves against p∞
+    }
+    if r_hi >= 0.0 {
+        if cap == EjectorConstraint::Capture && started_capture.is_some() {
+            return Ok(None); // the duct swallows the whole started capture: ram or scram
+        }
+        let duct = solve(d, upper * (1.0 - 1e-9), p0, Branch::Subsonic, 1.0, warm)?;
+        return Ok(Some(Closed {
+            phase: OperatingPhase::Ejector,
+            duct,
+            constraint: cap,
+        }));
+    }
+    let root = crate::numerics::brent(&mut residual, lo, upper, REL_TOL * upper, MAX_ITER)?;
+    // The side of the root where the duct still has a solution.
+    let mut air = root.x;
+    let mut duct = solve(d, air, p0, Branch::Subsonic, 1.0, warm);
+    for _ in 0..40 {
+        if duct.is_ok() {
+            break;
+        }
+        air *= 1.0 - 1e-9;
+        duct = solve(d, air, p0, Branch::Subsonic, 1.0, warm);
+    }
+    let duct = duct?;
+    // At the root the burner is either at its choking limit (the exit is sonic in
+    // equilibrium) or the exit pressure matches p∞.
+    let constraint = if duct.margin < 1e-6 {
+        EjectorConstraint::ExitChoked
+    } else {
+        EjectorConstraint::PressureMatch
+    };
+    Ok(Some(Closed {
+        phase: OperatingPhase::Ejector,
+        duct,
+        constraint,
+    }))
+}

@@ -1,0 +1,219 @@
+//! The duct, 1 → 5: struts, ejector (2 → 3), mixing (3 → 4) and burning (4 → 5), for a given
+//! air flow and air total pressure. The closures in [`super::cycle`] vary those two.
+//!
+//! - Struts (1 → 2): their drag C_D q1 A_frontal is a loss of the air's total pressure over
+//!   the passage beside them, Δp0 = D/A_passage; the passage must not choke.
+//! - Ejector (2 → 3), Fabri & Siestrunck / Addy: the plume and the air each go isentropically
+//!   to the common static pressure p3, and their areas fill the duct, A_p(p3) + A_s(p3) = A.
+//!   The air may not pass M = 1 at station 3: when even the sonic air needs more area than the
+//!   plume leaves, the air flow is at the Fabri limit ([`ArccError::Choked`]).
+//! - Mixing (3 → 4): constant area; mass, I (less wall friction) and H conserved.
+//! - Burning (4 → 5): constant area; hydrogen injected (duct fuel and transpiration coolant,
+//!   no axial momentum, eq. 2.4.1.28 with y = 0) and the exit in equilibrium.
+//! - Friction: the compressible turbulent flat plate (Van Driest II, [`crate::aero::friction`])
+//!   or the fully rough wall (Schlichting, *Boundary-Layer Theory*, 7th ed., eq. 21.29,
+//!   c_f = (2.87 + 1.58 log10(L/k))^−2.5), whichever is larger, at the segment's entry state;
+//!   with transpiration the blowing law c_f/c_f0 = ln(1 + b)/b, b = F/(c_f0/2) (Kays &
+//!   Crawford, 4th ed., eq. 11-34). The wall heat is carried back to the stream by the
+//!   hydrogen that cooled it (regenerative), so the duct is adiabatic overall.
+
+use super::control_volume::{equilibrium_exit, frozen_exit};
+use super::gas::{at_area, Branch, Flow, Gas};
+use super::primary::PrimaryState;
+use super::{ArccError, ArccParams};
+use crate::aero::friction::{cf_compressible, reynolds_number};
+use crate::thermo::EquilibriumState;
+
+/// H2 mass per kg of air at stoichiometry: 2 × 2.016 g per 31.998 g O2, O2 mass fraction
+/// 0.2314 in dry air.
+pub const STOICHIOMETRIC_H2_AIR: f64 = 0.029_16;
+/// Temperature of the injected and coolant hydrogen (K), after cooling the walls.
+const H2_INJECTION_T_K: f64 = 300.0;
+
+/// Everything the duct needs besides the two unknowns.
+pub struct DuctInputs<'a> {
+    /// Geometry.
+    pub params: &'a ArccParams,
+    /// The rockets.
+    pub primary: &'a PrimaryState,
+    /// The air at station 1 (static state; its mass flow is replaced by the air flow).
+    pub air_at_1: Flow,
+    /// Air stagnation temperature (K).
+    pub air_t0_k: f64,
+    /// Overall equivalence ratio asked of the duct fuel.
+    pub duct_equivalence_ratio: f64,
+    /// Hydrogen as a frozen gas.
+    pub hydrogen: Gas,
+}
+
+/// The duct's stations for one air flow.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DuctSolution {
+    /// Air at station 1.
+    pub air_1: Flow,
+    /// Air at station 2 (beside the struts).
+    pub air_2: Flow,
+    /// Plume at station 3.
+    pub primary_3: Flow,
+    /// Air at station 3.
+    pub air_3: Flow,
+    /// Mixed, at station 4.
+    pub mixed_4: Flow,
+    /// Burned, at station 5.
+    pub burned_5: Flow,
+    /// Choking margin of the burner exit.
+    pub margin: f64,
+    /// Duct hydrogen injected (kg/s).
+    pub duct_fuel_kg_s: f64,
+    /// Transpiration coolant hydrogen (kg/s).
+    pub coolant_kg_s: f64,
+    /// Strut drag (N).
+    pub strut_drag_n: f64,
+    /// Wall friction over mixing and burning (N).
+    pub friction_n: f64,
+}
+
+/// Skin-friction coefficient of a wall of length `length_m` under `f`, with blowing ratio
+/// `blowing`.
+fn cf(p: &ArccParams, f: &Flow, length_m: f64, blowing: f64) -> f64 {
+    let props = f.props();
+    let re = reynolds_number(props.density_kg_m3, f.v_m_s, length_m, f.t_k).max(1e3);
+    let smooth = cf_compressible(re, f.mach(), f.t_k, p.wall_temperature_k);
+    let rough = if p.wall_roughness_m > 0.0 {
+        (2.87 + 1.58 * (length_m / p.wall_roughness_m).max(10.0).log10()).powf(-2.5)
+    } else {
+        0.0
+    };
+    let cf0 = smooth.max(rough);
+    if blowing > 0.0 {
+        let b = blowing / (0.5 * cf0);
+        cf0 * (1.0 + b).ln() / b
+    } else {
+        cf0
+    }
+}
+
+/// The friction force of a duct segment (N) and its wall area (m²).
+fn friction(p: &ArccParams, f: &Flow, length_m: f64, blowing: f64) -> (f64, f64) {
+    let wall = 2.0 * (p.capture_width_m + p.capture_height_m) * length_m;
+    let q = 0.5 * f.props().density_kg_m3 * f.v_m_s * f.v_m_s;
+    (cf(p, f, length_m, blowing) * q * wall, wall)
+}
+
+/// The duct for `air_kg_s` of air at total pressure `air_p0_pa` (ahead of the struts), with
+/// the air, the mixture and the burned gas on `branch`, the duct fuel scaled by `fuel_scale`.
+pub fn solve(
+    d: &DuctInputs,
+    air_kg_s: f64,
+    air_p0_pa: f64,
+    branch: Branch,
+    fuel_scale: f64,
+    warm: &mut Option<EquilibriumState>,
+) -> Result<DuctSolution, ArccError> {
+    let p = d.params;
+    let area = p.duct_area_m2();
+    let passage = p.strut_passage_area_m2();
+    let prim = d.primary.exit;
+    let air_1 = match branch {
+        Branch::Subsonic => at_area(
+            d.air_at_1.gas,
+            d.air_t0_k,
+            air_p0_pa,
+            air_kg_s,
+            area,
+            Branch::Subsonic,
+        )?,
+        Branch::Supersonic => Flow {
+            mass_flow_kg_s: air_kg_s,
+            ..d.air_at_1
+        },
+    };
+    let rho_v2 = air_1.props().density_kg_m3 * air_1.v_m_s * air_1.v_m_s;
+    let frontal = p.rocket_exit_area_m2() + p.strut_blockage_m2;
+    let strut_drag = p.strut_drag_coefficient * 0.5 * rho_v2 * frontal;
+    let p0_2 = (air_p0_pa - strut_drag / passage).max(0.5 * air_p0_pa);
+    let air_2 = at_area(d.air_at_1.gas, d.air_t0_k, p0_2, air_kg_s, passage, branch)?;
+    // Ejector: A_p(p3) + A_s(p3) = A on the air's branch.
+    let air_rest = Flow {
+        t_k: d.air_t0_k,
+        p_pa: p0_2,
+        v_m_s: 0.0,
+        ..air_2
+    };
+    let sonic = air_rest.sonic()?;
+    let fill = |p3: f64| -> f64 {
+        let (Ok(a), Ok(b)) = (prim.isentropic_to(p3), air_rest.isentropic_to(p3)) else {
+            return f64::NAN;
+        };
+        (a.area_m2() + b.area_m2()) / area - 1.0
+    };
+    let at_sonic = fill(sonic.p_pa);
+    if at_sonic.is_nan() || at_sonic >= 0.0 {
+        return Err(ArccError::Choked {
+            station: "ejector (Fabri limit)",
+            sonic_area_m2: sonic.area_m2(),
+            area_m2: area - prim.isentropic_to(sonic.p_pa)?.area_m2(),
+        });
+    }
+    let (lo, hi) = match branch {
+        Branch::Subsonic => (sonic.p_pa, p0_2 * (1.0 - 1e-12)),
+        Branch::Supersonic => (sonic.p_pa * 1e-6, sonic.p_pa),
+    };
+    let p3 = crate::numerics::brent(fill, lo, hi, 1e-12 * p0_2, 200)
+        .map_err(|_| ArccError::NotConverged {
+            what: "ejector pressure match",
+        })?
+        .x;
+    let primary_3 = prim.isentropic_to(p3)?;
+    let air_3 = air_rest.isentropic_to(p3)?;
+    // Mixing 3 → 4.
+    let mdot4 = primary_3.mass_flow_kg_s + air_3.mass_flow_kg_s;
+    let (f_mix, _) = friction(p, &air_3, p.mixing_length_m, 0.0);
+    let i4 =
+        p3 * area + primary_3.mass_flow_kg_s * primary_3.v_m_s + air_3.mass_flow_kg_s * air_3.v_m_s
+            - f_mix;
+    let h4 = (primary_3.mass_flow_kg_s * primary_3.total_enthalpy_j_kg()
+        + air_3.mass_flow_kg_s * air_3.total_enthalpy_j_kg())
+        / mdot4;
+    let gas4 = Gas::blend(
+        &primary_3.gas,
+        primary_3.mass_flow_kg_s,
+        &air_3.gas,
+        air_3.mass_flow_kg_s,
+    );
+    let mixed_4 = frozen_exit(&gas4, mdot4, i4, h4, area, branch, air_3.t_k)?.flow;
+    // Burning 4 → 5.
+    // Hydrogen in the exhaust beyond the rockets' own oxygen (stoichiometric O/F 7.937).
+    let of = d.primary.mixture_ratio;
+    let h2_excess = d.primary.mass_flow_kg_s * (1.0 - of / 7.937).max(0.0) / (1.0 + of);
+    let duct_fuel = fuel_scale
+        * (d.duct_equivalence_ratio * STOICHIOMETRIC_H2_AIR * air_kg_s - h2_excess).max(0.0);
+    let mixed_props = mixed_4.props();
+    let (f_burn, wall) = friction(
+        p,
+        &mixed_4,
+        p.combustor_length_m,
+        p.transpiration_blowing_ratio,
+    );
+    let coolant = p.transpiration_blowing_ratio * mixed_props.density_kg_m3 * mixed_4.v_m_s * wall;
+    let injected = duct_fuel + coolant;
+    let mdot5 = mdot4 + injected;
+    let h_h2 = d.hydrogen.at(H2_INJECTION_T_K, 1e5).enthalpy_j_kg;
+    let h5 = (mdot4 * h4 + injected * h_h2) / mdot5;
+    let i5 = mixed_4.impulse_n(area) - f_burn;
+    let unburnt = Gas::blend(&gas4, mdot4, &d.hydrogen, injected);
+    let (burned, _) = equilibrium_exit(&unburnt, mdot5, i5, h5, area, branch, warm)?;
+    Ok(DuctSolution {
+        air_1,
+        air_2,
+        primary_3,
+        air_3,
+        mixed_4,
+        burned_5: burned.flow,
+        margin: burned.margin,
+        duct_fuel_kg_s: duct_fuel,
+        coolant_kg_s: coolant,
+        strut_drag_n: strut_drag,
+        friction_n: f_mix + f_burn,
+    })
+}

@@ -1,0 +1,385 @@
+//! The ARCC engine (Yamanaka & Maita, ch. 2): LO2/LH2 rockets in struts inside a constant-area
+//! duct on the underbody. Run fuel-rich, they are the ejector that pumps air in, the hydrogen
+//! injector and the flame holder; the air mixes with the plume, burns with its excess hydrogen
+//! (and duct fuel), and expands on the single-sided external nozzle of the aft underbody. One
+//! fixed geometry ([`ArccParams`]) from sea-level static to orbit.
+//!
+//! Stations (Table 2.3.1): ∞ free stream, 1 inlet and strut heads, 2 rocket exits, 3 start of
+//! mixing, 4 start of burning, 5 burner exit, e end of the external nozzle. One pure function
+//! per process, wired by [`ArccEngine::evaluate`]:
+//! [`inlet`] (∞ → 1), [`primary`] (rockets → 2), [`duct`] (1 → 5: struts, ejector, mixing,
+//! burning, on [`control_volume`] and [`gas`]), [`nozzle`] (5 → e), closed per phase by
+//! [`cycle`]. `docs/engine.md` traces each formula to the book's equations or its source.
+//!
+//! Thrust is the stream thrust of the internal flow from station 1 to the end of the
+//! expansion (eq. 2.2.1 with gauge pressures, the control volume of §2.4.1.e):
+//! F = [ṁ_e V_e + (p_e − p∞) A_e] − [ṁ1 V1 + (p1 − p∞) A1], so the ramp's pressure integral
+//! and the inlet's suction are in it, and eq. 2.2.4 (ṁ5 V_e − ṁ1 V1) is its matched-exit
+//! limit. The forebody ahead of station 1 is the aerodynamics' (docs/interfaces.md).
+
+pub mod control_volume;
+pub mod cycle;
+pub mod duct;
+pub mod gas;
+pub mod inlet;
+pub mod nozzle;
+mod outputs;
+pub mod params;
+pub mod primary;
+
+pub use outputs::{ArccOutputs, Station};
+pub use params::ArccParams;
+
+use crate::constants::G0_M_S2;
+use crate::engine::OperatingPhase;
+use crate::thermo::{EquilibriumState, ThermoError};
+use gas::Gas;
+use serde::{Deserialize, Serialize};
+
+/// What can go wrong in an evaluation. Choking is a physical state that the closures use,
+/// not a failure: it reaches the caller only when no phase closes.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum ArccError {
+    /// A parameter or input outside its range.
+    #[error(transparent)]
+    Invalid(#[from] crate::validation::InvalidValue),
+    /// The thermochemistry failed.
+    #[error("{what}: {source}")]
+    Thermo {
+        /// Where.
+        what: &'static str,
+        /// The cause.
+        source: ThermoError,
+    },
+    /// A compressible-flow relation was asked outside its range.
+    #[error("gas dynamics: {0}")]
+    Gasdyn(#[from] crate::gasdynamics::GasdynError),
+    /// A root-find did not converge or was not bracketed.
+    #[error("root finder: {0}")]
+    Root(#[from] crate::numerics::RootError),
+    /// An iteration did not converge.
+    #[error("{what} did not converge")]
+    NotConverged {
+        /// Which iteration.
+        what: &'static str,
+    },
+    /// A state no isentrope reaches.
+    #[error("{what}")]
+    Unreachable {
+        /// What was asked.
+        what: &'static str,
+    },
+    /// A stream tube narrower than its sonic area (aerodynamic choking).
+    #[error("{station} is choked: sonic area {sonic_area_m2} m2 > {area_m2} m2")]
+    Choked {
+        /// Where.
+        station: &'static str,
+        /// The stream's sonic area.
+        sonic_area_m2: f64,
+        /// The area it has.
+        area_m2: f64,
+    },
+    /// The burner's heat and mass exceed what the constant-area duct passes.
+    #[error("thermal choking (margin {margin})")]
+    ThermalChoke {
+        /// (I − I*)/I < 0.
+        margin: f64,
+    },
+}
+
+/// Which constraint set the air flow (or the fuel) of the closed cycle.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum EjectorConstraint {
+    /// Ejector: the static pressures of plume and air match and the burned flow leaves at p∞.
+    PressureMatch,
+    /// Ejector: the burned flow leaves the duct at M5 = 1.
+    ExitChoked,
+    /// Ejector: the air reaches M = 1 in the aerodynamic throat the plume forms.
+    FabriLimit,
+    /// Ejector: the air passage beside the struts is choked.
+    StrutChoke,
+    /// The inlet's capture (started: eq. 2.3.4; unstarted: the lip's stream tube).
+    Capture,
+    /// Ram: thermal choking at the burner exit sets the shock train.
+    ThermalChoke,
+    /// Scram: the duct fuel is cut back to the most that does not choke the burner.
+    FuelLimited,
+    /// Rocket: no air.
+    NoAir,
+}
+
+/// The inputs of one evaluation.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ArccInputs {
+    /// Flight Mach number.
+    pub mach: f64,
+    /// Ambient pressure (Pa).
+    pub ambient_pressure_pa: f64,
+    /// Ambient temperature (K).
+    pub ambient_temperature_k: f64,
+    /// Angle of attack (rad).
+    pub alpha_rad: f64,
+    /// Throttle: chamber pressure over its maximum (0 = off).
+    pub throttle: f64,
+    /// Rocket O/F.
+    pub mixture_ratio: f64,
+    /// Overall equivalence ratio of the air with all the hydrogen (rocket excess + duct fuel).
+    pub duct_equivalence_ratio: f64,
+}
+
+/// The engine: its geometry and the rockets' table.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ArccEngine {
+    /// The geometry.
+    pub params: ArccParams,
+    primary: primary::Primary,
+    air: Gas,
+    hydrogen: Gas,
+}
+
+/// What the previous call leaves for the next (serialized with the FMU for rollback).
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Warm {
+    /// The phase of the previous call (the hysteresis).
+    pub phase: Option<OperatingPhase>,
+    /// The burner exit's equilibrium, to start the next one from.
+    #[serde(skip)]
+    pub equilibrium: Option<EquilibriumState>,
+}
+
+impl ArccEngine {
+    /// Validates the geometry and tabulates the rockets.
+    pub fn new(params: ArccParams) -> Result<Self, ArccError> {
+        params.validate()?;
+        let primary = primary::Primary::new(
+            params.chamber_pressure_min_pa,
+            params.chamber_pressure_max_pa,
+            params.rocket_expansion_ratio,
+            params.nozzle_exit_area_m2() / params.throat_area_m2(),
+        )?;
+        let mut h2 = [0.0; crate::thermo::data::N_SPECIES];
+        h2[crate::thermo::species::species_index("H2").expect("H2 is a species")] =
+            1.0 / 2.015_88e-3;
+        Ok(Self {
+            params,
+            primary,
+            air: inlet::air(),
+            hydrogen: Gas::new(h2),
+        })
+    }
+
+    /// The engine at `x`, starting from (and updating) `warm`.
+    pub fn evaluate(&self, x: &ArccInputs, warm: &mut Warm) -> Result<ArccOutputs, ArccError> {
+        check_inputs(x)?;
+        let p = &self.params;
+        if x.throttle <= 0.0 {
+            warm.phase = None;
+            return Ok(ArccOutputs::off());
+        }
+        let pc = (x.throttle * p.chamber_pressure_max_pa).max(p.chamber_pressure_min_pa);
+        let prim = self.primary.at(pc, x.mixture_ratio, p.throat_area_m2());
+        let a_rocket = p.rocket_exit_area_m2();
+        let p_inf = x.ambient_pressure_pa;
+        let rockets_alone =
+            prim.mass_flow_kg_s * prim.exit.v_m_s + (prim.exit.p_pa - p_inf) * a_rocket;
+        let q = 0.5 * 1.4 * p_inf * x.mach * x.mach;
+        let fs = inlet::FreeStream {
+            mach: x.mach,
+            p_pa: p_inf,
+            t_k: x.ambient_temperature_k,
+            alpha_rad: x.alpha_rad,
+        };
+        // Above the sensible atmosphere (low q in supersonic flight) the duct takes no air; at
+        // low speed the ejector pumps its own air whatever q.
+        let closed = if (x.mach > 1.0 && q < p.airbreathing_q_min_pa) || p_inf < 1.0 {
+            None
+        } else {
+            let inl = inlet::inlet(p, &fs, self.air)?;
+            let air_at_1 = inl.started.map(|s| s.flow).unwrap_or(inl.free);
+            let d = duct::DuctInputs {
+                params: p,
+                primary: &prim,
+                air_at_1,
+                air_t0_k: inl.t0_k,
+                duct_equivalence_ratio: x.duct_equivalence_ratio,
+                hydrogen: self.hydrogen,
+            };
+            let mut order = vec![
+                OperatingPhase::Scram,
+                OperatingPhase::Ram,
+                OperatingPhase::Ejector,
+            ];
+            if let Some(prev) = warm.phase.filter(|ph| *ph != OperatingPhase::Rocket) {
+                order.retain(|ph| *ph != prev);
+                order.insert(0, prev);
+            }
+            let mut found = None;
+            for ph in order {
+                let eq = &mut warm.equilibrium;
+                let r = match ph {
+                    OperatingPhase::Scram => cycle::scram(&d, &inl, eq),
+                    OperatingPhase::Ram => cycle::ram(&d, &inl, eq),
+                    _ => cycle::ejector(&d, &inl, p_inf, eq),
+                };
+                // A phase whose solution fails numerically is treated as not closing.
+                if let Ok(Some(c)) = r {
+                    found = Some((c, inl));
+                    break;
+                }
+            }
+            found
+        };
+        let Some((c, inl)) = closed else {
+            warm.phase = Some(OperatingPhase::Rocket);
+            return Ok(self.rocket(&prim, x, rockets_alone));
+        };
+        warm.phase = Some(c.phase);
+        let choked = c.duct.margin < 1e-6 || c.duct.burned_5.mach() >= 1.0;
+        let nz = nozzle::expand(p, &c.duct.burned_5, choked, p_inf)?;
+        let s1 = &c.duct.air_1;
+        let a1 = p.duct_area_m2();
+        let thrust = (nz.exit.impulse_n(nz.exit_area_m2) - p_inf * nz.exit_area_m2)
+            - (s1.impulse_n(a1) - p_inf * a1);
+        let lox = prim.mass_flow_kg_s * x.mixture_ratio / (1.0 + x.mixture_ratio);
+        let lh2 = prim.mass_flow_kg_s / (1.0 + x.mixture_ratio)
+            + c.duct.duct_fuel_kg_s
+            + c.duct.coolant_kg_s;
+        let propellant = lox + lh2;
+        let air = s1.mass_flow_kg_s;
+        let v0 = inl.free.v_m_s;
+        let fuel_air = (lh2 / air.max(1e-300)).min(1e6);
+        let vj = thrust / air.max(1e-300) + v0;
+        let heat = fuel_air * outputs::H2_LOWER_HEATING_VALUE_J_KG;
+        let stations = [
+            Station::of("1", s1, a1),
+            Station::of("2 air", &c.duct.air_2, p.strut_passage_area_m2()),
+            Station::of("2 rocket", &prim.exit, a_rocket),
+            Station::of("3 air", &c.duct.air_3, c.duct.air_3.area_m2()),
+            Station::of("3 rocket", &c.duct.primary_3, c.duct.primary_3.area_m2()),
+            Station::of("4", &c.duct.mixed_4, a1),
+            Station::of("5", &c.duct.burned_5, a1),
+            Station::of("e", &nz.exit, nz.exit_area_m2),
+        ];
+        Ok(ArccOutputs {
+            thrust_axial_n: thrust,
+            thrust_normal_n: nz.ramp_normal_n,
+            thrust_moment_nm: thrust * p.thrust_offset_m + nz.ramp_moment_nm,
+            propellant_flow_kg_s: propellant,
+            lox_flow_kg_s: lox,
+            lh2_flow_kg_s: lh2,
+            air_flow_kg_s: air,
+            specific_impulse_s: thrust / (propellant * G0_M_S2),
+            thrust_augmentation: thrust / rockets_alone,
+            operating_phase: c.phase,
+            constraint: c.constraint,
+            chamber_pressure_pa: pc,
+            nozzle_exit_pressure_ratio: (nz.exit.p_pa / p_inf).min(1e6),
+            nozzle_exit_mach: nz.exit.mach(),
+            specific_thrust_air_n_s_kg: thrust / air,
+            propulsive_efficiency: if v0 > 0.0 { v0 * (vj - v0) / heat } else { 0.0 },
+            thermal_efficiency: if v0 > 0.0 {
+                0.5 * (vj * vj - v0 * v0) / heat
+            } else {
+                0.0
+            },
+            jet_efficiency: if v0 > 0.0 { 2.0 / (vj / v0 + 1.0) } else { 0.0 },
+            strut_drag_n: c.duct.strut_drag_n,
+            wall_friction_n: c.duct.friction_n,
+            ramp_axial_n: nz.ramp_axial_n,
+            capture_eq_2_3_4_kg_s: inl.started.map_or(0.0, |s| s.capture_eq_2_3_4_kg_s),
+            stations,
+        })
+    }
+
+    /// The pure-rocket phase: the exhaust fills the duct and the ramp (total area ratio
+    /// A_e/A*, shifting equilibrium from the table), F = Cf,vac pc A* − p∞ A_e, floored at the
+    /// rockets' own thrust at their exit (the flow separates from a ramp it cannot fill).
+    fn rocket(&self, prim: &primary::PrimaryState, x: &ArccInputs, alone: f64) -> ArccOutputs {
+        let p = &self.params;
+        let a_e = p.nozzle_exit_area_m2();
+        let full = prim.cf_vac_total * prim.chamber_pressure_pa * p.throat_area_m2()
+            - x.ambient_pressure_pa * a_e;
+        let thrust = full.max(alone).max(0.0);
+        let lox = prim.mass_flow_kg_s * x.mixture_ratio / (1.0 + x.mixture_ratio);
+        let lh2 = prim.mass_flow_kg_s - lox;
+        // The frozen jet at the ramp's end, for the jet-interference outputs.
+        let exit = prim
+            .exit
+            .isentropic_to(prim.exit.p_pa * 1e-3)
+            .ok()
+            .and_then(|_| {
+                let (t0, p0) = prim.exit.stagnation().ok()?;
+                gas::at_area(
+                    prim.exit.gas,
+                    t0,
+                    p0,
+                    prim.mass_flow_kg_s,
+                    a_e,
+                    gas::Branch::Supersonic,
+                )
+                .ok()
+            })
+            .unwrap_or(prim.exit);
+        let mut o = ArccOutputs::off();
+        o.thrust_axial_n = thrust;
+        o.thrust_moment_nm = thrust * p.thrust_offset_m;
+        o.propellant_flow_kg_s = prim.mass_flow_kg_s;
+        o.lox_flow_kg_s = lox;
+        o.lh2_flow_kg_s = lh2;
+        o.specific_impulse_s = thrust / (prim.mass_flow_kg_s * G0_M_S2);
+        o.thrust_augmentation = if alone > 0.0 { thrust / alone } else { 1.0 };
+        o.chamber_pressure_pa = prim.chamber_pressure_pa;
+        o.nozzle_exit_pressure_ratio = (exit.p_pa / x.ambient_pressure_pa.max(1e-300)).min(1e6);
+        o.nozzle_exit_mach = exit.mach();
+        o.stations[2] = Station::of("2 rocket", &prim.exit, p.rocket_exit_area_m2());
+        o.stations[7] = Station::of("e", &exit, a_e);
+        o
+    }
+}
+
+fn check_inputs(x: &ArccInputs) -> Result<(), crate::validation::InvalidValue> {
+    use crate::validation::require;
+    require(
+        "mach",
+        x.mach,
+        (0.0..=40.0).contains(&x.mach),
+        "must be within 0..40",
+    )?;
+    require(
+        "ambient_pressure_pa",
+        x.ambient_pressure_pa,
+        x.ambient_pressure_pa >= 0.0,
+        "must not be negative",
+    )?;
+    require(
+        "ambient_temperature_k",
+        x.ambient_temperature_k,
+        x.ambient_temperature_k > 100.0 && x.ambient_temperature_k < 3000.0,
+        "must be within 100..3000 K",
+    )?;
+    require(
+        "alpha_rad",
+        x.alpha_rad,
+        x.alpha_rad.abs() <= 0.7,
+        "must be within ±0.7 rad",
+    )?;
+    require(
+        "throttle",
+        x.throttle,
+        (0.0..=1.0).contains(&x.throttle),
+        "must be within 0..1",
+    )?;
+    require(
+        "mixture_ratio",
+        x.mixture_ratio,
+        (primary::OF_MIN..=primary::OF_MAX).contains(&x.mixture_ratio),
+        "must be within 3..8",
+    )?;
+    require(
+        "duct_equivalence_ratio",
+        x.duct_equivalence_ratio,
+        (0.0..=4.0).contains(&x.duct_equivalence_ratio),
+        "must be within 0..4",
+    )
+}
