@@ -7,6 +7,8 @@ mod aero;
 mod atmosphere;
 mod check;
 mod equilibrium;
+mod gasdyn;
+mod gasdyn_duct;
 mod guidance;
 mod inspect;
 mod package;
@@ -37,6 +39,8 @@ pub enum Command {
     Rocket(rocket::Args),
     /// Chemical equilibrium of an H/O/N/Ar mixture at (T,p), (h,p) or (s,p).
     Equilibrium(equilibrium::Args),
+    /// Compressible-flow calculator: isentropic, shocks, Prandtl-Meyer, Fanno, Rayleigh, duct.
+    Gasdyn(gasdyn::Args),
     /// Run the guidance core over scripted navigation inputs from a CSV file.
     Guidance(guidance::Args),
     /// Simulate an SSP system (.ssd or .ssp) and write CSV results.
@@ -57,6 +61,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Atmosphere(a) => atmosphere::run(a),
         Command::Rocket(a) => rocket::run(a),
         Command::Equilibrium(a) => equilibrium::run(a),
+        Command::Gasdyn(a) => gasdyn::run(a),
         Command::Guidance(a) => guidance::run(a),
         Command::Run(a) => run::run(*a),
         Command::Inspect(a) => inspect::run(a),

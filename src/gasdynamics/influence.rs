@@ -168,6 +168,56 @@ impl InfluenceCoefficients {
             entropy_cp: [0.0, 1.0, 0.5 * n, n, 0.0, 0.0],
         }
     }
+
+    /// The table times `(1 − M²)`: finite at `M = 1`, where the singular rows keep their
+    /// numerators (the rows of dI/I and ds/cp, and the dγ/γ entries, vanish there). The duct
+    /// integrator uses it to approach the sonic point with M² as the independent variable.
+    pub fn times_one_minus_m2(mach: f64, gamma: f64) -> Self {
+        let g = gamma;
+        let m2 = mach * mach;
+        let d = 1.0 - m2;
+        let k = g * m2;
+        let n = (g - 1.0) * m2;
+        let psi = 1.0 + 0.5 * n;
+        InfluenceCoefficients {
+            mach2: [
+                -2.0 * psi,
+                1.0 + k,
+                k * psi,
+                2.0 * psi * (1.0 + k),
+                -(1.0 + k),
+                -d,
+            ],
+            velocity: [-1.0, 1.0, 0.5 * k, 1.0 + k, -1.0, 0.0],
+            sound_speed: [
+                0.5 * n,
+                0.5 * (1.0 - k),
+                -0.25 * k * n,
+                -0.5 * n * (1.0 + k),
+                -0.5 * (1.0 - k),
+                0.5 * d,
+            ],
+            density: [m2, -1.0, -0.5 * k, -(g + 1.0) * m2, 1.0, 0.0],
+            pressure: [k, -k, -0.5 * k * (1.0 + n), -2.0 * k * psi, k, 0.0],
+            temperature: [n, 1.0 - k, -0.5 * k * n, -n * (1.0 + k), n, 0.0],
+            impulse: [d / (1.0 + k), 0.0, -0.5 * k * d / (1.0 + k), 0.0, 0.0, 0.0],
+            entropy_cp: [0.0, d, 0.5 * n * d, n * d, 0.0, 0.0],
+        }
+    }
+
+    /// The differentials of the drivers `d` under this table.
+    pub fn apply(&self, d: &Drivers) -> Differentials {
+        Differentials {
+            mach2: dot(&self.mach2, d),
+            velocity: dot(&self.velocity, d),
+            sound_speed: dot(&self.sound_speed, d),
+            density: dot(&self.density, d),
+            pressure: dot(&self.pressure, d),
+            temperature: dot(&self.temperature, d),
+            impulse: dot(&self.impulse, d),
+            entropy_cp: dot(&self.entropy_cp, d),
+        }
+    }
 }
 
 fn dot(row: &Row, d: &Drivers) -> f64 {
@@ -182,17 +232,7 @@ fn dot(row: &Row, d: &Drivers) -> f64 {
 /// The dependent differentials of a step of generalized 1-D flow at `mach` and `gamma` under
 /// the drivers `d` (the influence-coefficient table times the drivers).
 pub fn influence(mach: f64, gamma: f64, d: &Drivers) -> Differentials {
-    let c = InfluenceCoefficients::at(mach, gamma);
-    Differentials {
-        mach2: dot(&c.mach2, d),
-        velocity: dot(&c.velocity, d),
-        sound_speed: dot(&c.sound_speed, d),
-        density: dot(&c.density, d),
-        pressure: dot(&c.pressure, d),
-        temperature: dot(&c.temperature, d),
-        impulse: dot(&c.impulse, d),
-        entropy_cp: dot(&c.entropy_cp, d),
-    }
+    InfluenceCoefficients::at(mach, gamma).apply(d)
 }
 
 #[cfg(test)]
@@ -227,6 +267,18 @@ mod tests {
                     x.impulse - (dr.area + x.pressure + k / (1.0 + k) * (x.mach2 + dr.gamma)),
                     x.entropy_cp - (x.temperature - (g - 1.0) / g * x.pressure),
                 ];
+                let num = InfluenceCoefficients::times_one_minus_m2(m, g).apply(&dr);
+                let d = 1.0 - m2;
+                for (a, b) in [
+                    (num.mach2, x.mach2),
+                    (num.pressure, x.pressure),
+                    (num.impulse, x.impulse),
+                ] {
+                    assert!(
+                        (a - d * b).abs() < 1e-13 * (1.0 + a.abs()),
+                        "M {m} driver {j}"
+                    );
+                }
                 for (i, e) in eqs.iter().enumerate() {
                     // The coefficients are O(10) at these Mach numbers: a few ulps of that.
                     assert!(e.abs() < 1e-13, "M {m} driver {j} equation {i}: {e}");
