@@ -13,7 +13,7 @@
 //!   uses it for the blunt nose cap (hemisphere, `CD = Cp_max/2`).
 
 use super::AeroError;
-use crate::constants::GAMMA_AIR as GAMMA;
+use crate::constants::GAMMA_AIR;
 use crate::gasdynamics::normal_shock::rayleigh_pitot_p02_p1;
 
 /// Newtonian pressure coefficient `Cp_max sin²θ` of a surface inclined by `theta_rad` to the
@@ -60,7 +60,7 @@ pub fn newtonian_flat_plate(alpha_rad: f64, cp_max: f64) -> Result<(f64, f64), A
 #[inline]
 pub fn stagnation_cp_max(mach: f64) -> f64 {
     let m2 = mach * mach;
-    let g = GAMMA;
+    let g = GAMMA_AIR;
     (rayleigh_pitot_p02_p1(mach, g) - 1.0) / (0.5 * g * m2)
 }
 
@@ -69,16 +69,16 @@ pub fn stagnation_cp_max(mach: f64) -> f64 {
 /// Prandtl–Meyer for expansion. Continuous with slope `2/β` through `θ = 0`.
 #[inline]
 pub fn surface_cp(theta_rad: f64, beta: f64) -> f64 {
-    const C: f64 = (GAMMA + 1.0) / 4.0;
+    const C: f64 = (GAMMA_AIR + 1.0) / 4.0;
     if theta_rad >= 0.0 {
         // 2θ²[C + sqrt(C² + 1/(βθ)²)], written without the 1/θ singularity.
         let t = theta_rad;
         2.0 * t * (C * t + (C * C * t * t + 1.0 / (beta * beta)).sqrt())
     } else {
         let k = -theta_rad * beta;
-        let base = (1.0 - 0.5 * (GAMMA - 1.0) * k).max(0.0);
+        let base = (1.0 - 0.5 * (GAMMA_AIR - 1.0) * k).max(0.0);
         // 2γ/(γ−1) = 7 for γ = 1.4.
-        (2.0 / (GAMMA * beta * beta)) * (base.powi(7) - 1.0)
+        (2.0 / (GAMMA_AIR * beta * beta)) * (base.powi(7) - 1.0)
     }
 }
 

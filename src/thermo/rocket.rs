@@ -9,6 +9,7 @@ use super::error::{positive, ThermoError};
 use super::mixture::ElementBudget;
 use super::propellants::{Propellant, LH2, LO2};
 use crate::constants::G0_M_S2;
+use crate::gasdynamics::isentropic;
 
 /// Sea-level pressure, Pa (U.S. Standard Atmosphere 1976).
 pub const SEA_LEVEL_PA: f64 = 101_325.0;
@@ -220,6 +221,7 @@ fn find_throat<F>(
 where
     F: Fn(f64, Option<&EquilibriumState>) -> Result<EquilibriumState, ThermoError>,
 {
+    // Warm start: the perfect-gas sonic pressure, ln p* = ln p0 − (γ/(γ−1)) ln((γ+1)/2).
     let g = chamber.gamma;
     let mut ln_p = chamber.pressure_pa.ln() - (g / (g - 1.0)) * ((g + 1.0) / 2.0).ln();
     let mut warm = at(ln_p.exp(), Some(chamber))?;
@@ -263,17 +265,17 @@ where
     })
 }
 
-/// Supersonic Mach number of area ratio `eps` for a perfect gas of ratio `g` (bisection).
+/// Supersonic Mach number of area ratio `eps` for a perfect gas of ratio `g`: the warm start
+/// of [`find_exit`]. A fixed 60-step bisection on [1, 100] (to 1e-16, below an ulp of M), kept
+/// rather than [`isentropic::mach_from_area_ratio`] (Brent, the same root to a few ulps) so
+/// that the nozzle's results stay bit-identical: the Newton iteration below stops at its first
+/// iterate within tolerance, so any change of the start moves its last digits (by up to 3e-12
+/// relative, measured).
 fn ideal_mach(eps: f64, g: f64) -> f64 {
-    let area = |m: f64| {
-        (1.0 / m)
-            * ((2.0 / (g + 1.0)) * (1.0 + 0.5 * (g - 1.0) * m * m))
-                .powf((g + 1.0) / (2.0 * (g - 1.0)))
-    };
     let (mut lo, mut hi) = (1.0, 100.0);
     for _ in 0..60 {
         let mid = 0.5 * (lo + hi);
-        if area(mid) < eps {
+        if isentropic::area_ratio(mid, g) < eps {
             lo = mid;
         } else {
             hi = mid;
@@ -293,9 +295,11 @@ fn find_exit<F>(
 where
     F: Fn(f64, Option<&EquilibriumState>) -> Result<EquilibriumState, ThermoError>,
 {
+    // Warm start: the perfect gas of the throat's γ expanded to ε, and its pressure ratio to
+    // the throat, p*/p = (T0/T(M) / T0/T*)^(γ/(γ−1)) with T0/T* = (γ+1)/2.
     let g = throat.state.gamma;
     let m = ideal_mach(eps, g);
-    let ratio = ((1.0 + 0.5 * (g - 1.0) * m * m) / (0.5 * (g + 1.0))).powf(g / (g - 1.0));
+    let ratio = (isentropic::t0_t(m, g) / (0.5 * (g + 1.0))).powf(g / (g - 1.0));
     let ln_pt = throat.state.pressure_pa.ln();
     let mut ln_p = ln_pt - ratio.ln();
     let mut s = at(ln_p.exp(), Some(&throat.state))?;
