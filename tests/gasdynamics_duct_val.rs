@@ -100,6 +100,26 @@ fn val_isentropic_area_change_shapiro_ch4() {
 }
 
 #[test]
+fn val_subsonic_venturi_passes_its_throat_near_sonic() {
+    // A(x) = A_t (1 + k (x − 1)²) with A_t/A* = 1.005: M ≈ 0.93 at the throat, inside the
+    // sonic band, where the drivers turn from toward M = 1 to away from it. The flow must pass
+    // the throat subsonically and leave at the isentropic M of the exit area.
+    let area_ratio = |m: f64| (2.0 * psi(m) / (G + 1.0)).powf(3.0) / m;
+    let (k, at_astar) = (0.5, 1.005);
+    let a0 = at_astar * (1.0 + k);
+    let m0 = bisect(area_ratio, a0, 1e-6, 1.0);
+    let mut model = |s: &DuctState| {
+        let u = s.x_m - 1.0;
+        Drivers {
+            area: 2.0 * k * u / (1.0 + k * u * u),
+            ..Drivers::default()
+        }
+    };
+    let s = exit(integrate_duct(start(m0), 2.0, &mut model, REL_TOL).unwrap());
+    assert!(rel(s.mach, m0) < TOL, "{} vs {m0}", s.mach);
+}
+
+#[test]
 fn val_fanno_friction_shapiro_ch6() {
     // 4fL*/D = (1−M²)/(γM²) + ((γ+1)/(2γ)) ln((γ+1)M²/(2ψ)); p/p* = sqrt((γ+1)/(2ψ))/M.
     let flmax = |m: f64| {
