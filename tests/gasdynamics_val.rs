@@ -9,8 +9,9 @@
 //! (the ARCC engine issue) leaves four orders of margin; each test prints its worst case.
 
 use arcc::gasdynamics::{
-    isentropic, mach_from_prandtl_meyer, normal_shock, oblique_shock, prandtl_meyer_rad,
-    theta_from_beta, theta_max, Isentropic, ShockBranch,
+    fanno, isentropic, mach_from_fanno_length, mach_from_prandtl_meyer, mach_from_rayleigh_t0,
+    normal_shock, oblique_shock, prandtl_meyer_rad, rayleigh, theta_from_beta, theta_max,
+    Isentropic, ShockBranch,
 };
 use std::f64::consts::{FRAC_PI_2, PI};
 
@@ -238,4 +239,59 @@ fn val_naca1135_table_values() {
     // Anderson Example 4.1 / NACA 1135 Chart 2: M = 3, θ = 20°: β = 37.76° (weak).
     let w = oblique_shock(3.0, 20f64.to_radians(), 1.4, ShockBranch::Weak).unwrap();
     assert!((w.beta_rad.to_degrees() - 37.76).abs() < 5e-3);
+}
+
+#[test]
+fn val_fanno_and_rayleigh_shapiro_closed_forms() {
+    // Shapiro 1953 Tables 6.1 and 7.1 in the "1 + (γ−1)/2 M²" forms (Anderson eqs. 3.89–3.107).
+    let mut r = Lcg(1953);
+    let mut worst: f64 = 0.0;
+    for _ in 0..N {
+        let g = gamma(&mut r);
+        let m = r.uniform(0.05, 10.0);
+        let m2 = m * m;
+        let h = 1.0 + (g - 1.0) / 2.0 * m2;
+        let f = fanno(m, g).unwrap();
+        let fl = (1.0 - m2) / (g * m2) + (g + 1.0) / (2.0 * g) * ((g + 1.0) / 2.0 * m2 / h).ln();
+        for (code, truth) in [
+            (f.t_tstar, (g + 1.0) / 2.0 / h),
+            (f.p_pstar, ((g + 1.0) / 2.0 / h).sqrt() / m),
+            (f.rho_rhostar, (h / ((g + 1.0) / 2.0)).sqrt() / m),
+            (f.v_vstar, m * ((g + 1.0) / 2.0 / h).sqrt()),
+            (
+                f.p0_p0star,
+                (h / ((g + 1.0) / 2.0)).powf((g + 1.0) / (2.0 * (g - 1.0))) / m,
+            ),
+        ] {
+            worst = worst.max(rel(code, truth));
+        }
+        // 4fL*/D vanishes at M = 1: compare absolutely, scaled by its size.
+        worst = worst.max((f.four_f_lmax_d - fl).abs() / fl.abs().max(1.0));
+        if (m - 1.0).abs() > 0.05 {
+            // Away from the sonic point, where dM/d(4fL*/D) is infinite.
+            let back = mach_from_fanno_length(fl, g, m > 1.0).unwrap();
+            worst = worst.max(rel(back, m) * (1.0 - m2).abs().min(1.0));
+        }
+        let ray = rayleigh(m, g).unwrap();
+        let t0 = 2.0 * (g + 1.0) * m2 * h / (1.0 + g * m2).powi(2);
+        for (code, truth) in [
+            (ray.p_pstar, (1.0 + g) / (1.0 + g * m2)),
+            (ray.t_tstar, ((1.0 + g) * m / (1.0 + g * m2)).powi(2)),
+            (ray.v_vstar, (1.0 + g) * m2 / (1.0 + g * m2)),
+            (ray.t0_t0star, t0),
+            (
+                ray.p0_p0star,
+                (1.0 + g) / (1.0 + g * m2) * (h / ((g + 1.0) / 2.0)).powf(g / (g - 1.0)),
+            ),
+        ] {
+            worst = worst.max(rel(code, truth));
+        }
+        if (m - 1.0).abs() > 0.05 {
+            let back = mach_from_rayleigh_t0(t0, g, m > 1.0).unwrap();
+            worst = worst.max(rel(back, m) * (1.0 - m2).abs().min(1.0));
+        }
+    }
+    // The inverses are weighted by |1 − M²| (at most 1): their condition number near M = 1.
+    println!("Fanno and Rayleigh: worst relative difference {worst:.2e}");
+    assert!(worst < TOL, "{worst:e}");
 }

@@ -104,6 +104,7 @@ pub fn mach_from_area_ratio(
 
 /// The Mach number of the stagnation-to-static pressure ratio `p0/p ≥ 1`,
 /// `M = sqrt((2/(γ−1)) ((p0/p)^((γ−1)/γ) − 1))` (NACA 1135 eq. 44 inverted).
+/// The difference cancels at low M: the relative error grows as ε/M² (2e-11 at M = 0.01).
 ///
 /// ```
 /// let m = arcc::gasdynamics::isentropic::mach_from_p0_p(7.824_4, 1.4).unwrap();
