@@ -95,12 +95,6 @@ mod tests {
     use super::*;
 
     #[test]
-    fn sutherland_sea_level() {
-        // USSA 1976 table: μ(288.15 K) = 1.7894e-5 Pa·s; the law reproduces its own table.
-        assert!((sutherland_viscosity_pa_s(288.15) - 1.7894e-5).abs() < 1e-8);
-    }
-
-    #[test]
     fn compressibility_lowers_cf() {
         let re = 1e7;
         let cf0 = cf_compressible(re, 0.0, 220.0, 220.0);

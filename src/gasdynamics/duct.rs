@@ -1,5 +1,5 @@
 //! The generalized one-dimensional duct: the influence-coefficient system
-//! ([`super::influence`], Shapiro 1953 Table 8.1) integrated along x, with choking reported as
+//! ([`mod@super::influence`], Shapiro 1953 Table 8.1) integrated along x, with choking reported as
 //! a value.
 //!
 //! The integrated variables are logarithms, `y = ln(M², p, T, V, A, ṁ, γ, W)`, whose rates

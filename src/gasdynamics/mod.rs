@@ -3,12 +3,12 @@
 //!
 //! * [`isentropic`]: stagnation ratios, area–Mach relation and its inverses, mass-flow
 //!   parameter (NACA Report 1135).
-//! * [`normal_shock`] and [`oblique_shock`]: Rankine–Hugoniot jumps, the weak and strong
+//! * [`mod@normal_shock`] and [`mod@oblique_shock`]: Rankine–Hugoniot jumps, the weak and strong
 //!   oblique shock and its detachment (NACA 1135).
 //! * [`prandtl_meyer`]: the expansion fan's turning angle and its inverse (NACA 1135).
-//! * [`fanno`] and [`rayleigh`]: constant-area flow with friction or with heat addition,
+//! * [`mod@fanno`] and [`mod@rayleigh`]: constant-area flow with friction or with heat addition,
 //!   referred to the sonic state (Shapiro 1953, chs. 6 and 7).
-//! * [`influence`]: Shapiro's influence coefficients of generalized one-dimensional flow
+//! * [`mod@influence`]: Shapiro's influence coefficients of generalized one-dimensional flow
 //!   (Shapiro 1953, Table 8.1; the book's Table 2.4.1.1).
 //! * [`duct`]: their integration along a duct, which reports choking as a value.
 //!
