@@ -77,6 +77,13 @@ impl AeroError {
     }
 }
 
+impl crate::validation::ErrorClass for AeroError {
+    /// Every aerodynamics error is a refused input or parameter: a smaller step does not help.
+    fn may_succeed_with_smaller_step(&self) -> bool {
+        false
+    }
+}
+
 /// The flight condition of one evaluation.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct FlightCondition {

@@ -76,29 +76,39 @@ pub struct Vehicle {
     pub cg_m: f64,
 }
 
+/// One degree in radians (the factor of `f64::to_radians`, usable in a const).
+const DEG: f64 = std::f64::consts::PI / 180.0;
+
+impl Vehicle {
+    /// The default vehicle (the FMU's parameter starts are these).
+    pub const DEFAULT: Self = Self {
+        reference_area_m2: 780.0,
+        reference_length_m: 65.0,
+        span_m: 30.0,
+        volume_m3: 2400.0,
+        wave_drag_factor: 1.4,
+        wetted_area_ratio: 2.4,
+        friction_form_factor: 1.25,
+        base_area_m2: 15.0,
+        nose_radius_m: 0.5,
+        // 6° as (6 π) / 180, the FMU's start value since it was written; `6.0 * DEG` (what
+        // `to_radians` gives) is one ulp larger.
+        ramp_angle_rad: 6.0 * std::f64::consts::PI / 180.0,
+        ramp_area_fraction: 0.25,
+        nozzle_ramp_angle_rad: 16.0 * DEG,
+        nozzle_area_fraction: 0.20,
+        elevon_area_m2: 60.0,
+        elevon_span_m: 15.0,
+        elevon_chord_ratio: 0.25,
+        jet_interference_factor: 0.5,
+        wall_temperature_max_k: 1500.0,
+        cg_m: 41.5,
+    };
+}
+
 impl Default for Vehicle {
     fn default() -> Self {
-        Self {
-            reference_area_m2: 780.0,
-            reference_length_m: 65.0,
-            span_m: 30.0,
-            volume_m3: 2400.0,
-            wave_drag_factor: 1.4,
-            wetted_area_ratio: 2.4,
-            friction_form_factor: 1.25,
-            base_area_m2: 15.0,
-            nose_radius_m: 0.5,
-            ramp_angle_rad: 6f64.to_radians(),
-            ramp_area_fraction: 0.25,
-            nozzle_ramp_angle_rad: 16f64.to_radians(),
-            nozzle_area_fraction: 0.20,
-            elevon_area_m2: 60.0,
-            elevon_span_m: 15.0,
-            elevon_chord_ratio: 0.25,
-            jet_interference_factor: 0.5,
-            wall_temperature_max_k: 1500.0,
-            cg_m: 41.5,
-        }
+        Self::DEFAULT
     }
 }
 

@@ -27,3 +27,10 @@ pub enum AtmosphereError {
         altitude_m: f64,
     },
 }
+
+impl crate::validation::ErrorClass for AtmosphereError {
+    /// An altitude outside the standard: a smaller step does not bring it back.
+    fn may_succeed_with_smaller_step(&self) -> bool {
+        false
+    }
+}

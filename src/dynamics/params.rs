@@ -45,27 +45,35 @@ pub struct VehicleParams {
     pub initial_pitch_rad: f64,
 }
 
+/// One degree in radians (the factor of `f64::to_radians`, usable in a const).
+const DEG: f64 = std::f64::consts::PI / 180.0;
+
+impl VehicleParams {
+    /// The defaults (the FMU's parameter starts are these).
+    pub const DEFAULT: Self = Self {
+        launch_latitude_rad: 30.4 * DEG,
+        launch_longitude_rad: 130.97 * DEG,
+        launch_altitude_m: 0.0,
+        runway_heading_rad: 90.0 * DEG,
+        dry_mass_kg: 100_000.0,
+        propellant_mass_kg: 250_000.0,
+        pitch_inertia_kg_m2: 8.0e7,
+        runway_friction: 0.02,
+        max_ground_pitch_rad: 12.0 * DEG,
+        j2_enabled: true,
+        max_integration_step_s: 0.02,
+        start_in_flight: false,
+        initial_altitude_m: 0.0,
+        initial_speed_m_s: 0.0,
+        initial_flight_path_angle_rad: 0.0,
+        initial_heading_rad: 90.0 * DEG,
+        initial_pitch_rad: 0.0,
+    };
+}
+
 impl Default for VehicleParams {
     fn default() -> Self {
-        Self {
-            launch_latitude_rad: 30.4_f64.to_radians(),
-            launch_longitude_rad: 130.97_f64.to_radians(),
-            launch_altitude_m: 0.0,
-            runway_heading_rad: 90.0_f64.to_radians(),
-            dry_mass_kg: 100_000.0,
-            propellant_mass_kg: 250_000.0,
-            pitch_inertia_kg_m2: 8.0e7,
-            runway_friction: 0.02,
-            max_ground_pitch_rad: 12.0_f64.to_radians(),
-            j2_enabled: true,
-            max_integration_step_s: 0.02,
-            start_in_flight: false,
-            initial_altitude_m: 0.0,
-            initial_speed_m_s: 0.0,
-            initial_flight_path_angle_rad: 0.0,
-            initial_heading_rad: 90.0_f64.to_radians(),
-            initial_pitch_rad: 0.0,
-        }
+        Self::DEFAULT
     }
 }
 
@@ -99,6 +107,14 @@ pub enum DynamicsError {
     /// The state left the model's domain (for example inside the Earth).
     #[error("state out of domain: {0}")]
     Domain(String),
+}
+
+impl crate::validation::ErrorClass for DynamicsError {
+    /// Neither a bad parameter nor a state outside the model's domain (below the ground,
+    /// inside the Earth) is cured by a smaller step.
+    fn may_succeed_with_smaller_step(&self) -> bool {
+        false
+    }
 }
 
 use crate::validation::require as check;

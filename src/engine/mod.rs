@@ -2,6 +2,8 @@
 //! struts firing alone, as the ARCC engine does above the atmosphere. The ducted ejector, ram
 //! and scram modes are the ARCC engine issue's.
 
+pub mod phase;
 pub mod rocket;
 
+pub use phase::OperatingPhase;
 pub use rocket::{RocketEngine, RocketEngineError, RocketEngineOutputs, RocketEngineParams};

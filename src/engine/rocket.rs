@@ -40,16 +40,21 @@ pub struct RocketEngineParams {
     pub thrust_offset_m: f64,
 }
 
+impl RocketEngineParams {
+    /// The defaults, each with its reason on its field. The FMU's start values are these.
+    pub const DEFAULT: Self = Self {
+        strut_count: 8,
+        rocket_throat_area_m2: 0.035,
+        chamber_pressure_max_pa: 100.0e5,
+        chamber_pressure_min_pa: 10.0e5,
+        rocket_expansion_ratio: 20.0,
+        thrust_offset_m: 0.0,
+    };
+}
+
 impl Default for RocketEngineParams {
     fn default() -> Self {
-        Self {
-            strut_count: 8,
-            rocket_throat_area_m2: 0.035,
-            chamber_pressure_max_pa: 100.0e5,
-            chamber_pressure_min_pa: 10.0e5,
-            rocket_expansion_ratio: 20.0,
-            thrust_offset_m: 0.0,
-        }
+        Self::DEFAULT
     }
 }
 
@@ -67,6 +72,16 @@ pub enum RocketEngineError {
         /// The cause.
         source: ThermoError,
     },
+}
+
+impl crate::validation::ErrorClass for RocketEngineError {
+    /// Bad parameters or inputs: no; a thermochemistry failure: as [`ThermoError`] says.
+    fn may_succeed_with_smaller_step(&self) -> bool {
+        match self {
+            RocketEngineError::Invalid(_) => false,
+            RocketEngineError::Thermo { source, .. } => source.may_succeed_with_smaller_step(),
+        }
+    }
 }
 
 /// One row of the performance table.

@@ -284,8 +284,10 @@ macro_rules! export_fmi2 {
                 v: *mut fmi2Real,
             ) -> fmi2Status {
                 x::status::<M, fmi2Real>(c, k, v, |i, k| {
-                    (k == fmi2LastSuccessfulTime)
-                        .then(|| i.model().last_successful_time_s().unwrap_or(i.time_s()))
+                    (k == fmi2LastSuccessfulTime).then(|| {
+                        <M as $crate::fmi2::Model>::last_successful_time_s(i.model())
+                            .unwrap_or(i.time_s())
+                    })
                 })
             }
             #[no_mangle]
@@ -303,7 +305,8 @@ macro_rules! export_fmi2 {
                 v: *mut fmi2Boolean,
             ) -> fmi2Status {
                 x::status::<M, fmi2Boolean>(c, k, v, |i, k| {
-                    (k == fmi2Terminated).then(|| i.model().terminated() as fmi2Boolean)
+                    (k == fmi2Terminated)
+                        .then(|| <M as $crate::fmi2::Model>::terminated(i.model()) as fmi2Boolean)
                 })
             }
             #[no_mangle]

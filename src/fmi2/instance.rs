@@ -2,7 +2,7 @@
 
 use super::ffi::*;
 use super::logger::{Logger, LOG_CATEGORIES};
-use super::model::{Model, ModelError};
+use super::model::{LogLevel, LogMessage, Model, ModelError};
 use super::state_machine::{Call, State};
 use super::variables::{SetPhase, Values, VarType, Variable};
 use serde::{Deserialize, Serialize};
@@ -123,15 +123,68 @@ impl<M: Model> Instance<M> {
     fn refresh(&mut self) -> Result<(), Failure> {
         let c = &mut self.core;
         if self.state == State::InitializationMode {
-            c.model
-                .initialize(&c.values, c.start_time_s)
-                .map_err(Self::model_failure)?;
+            let r = c.model.initialize(&c.values, c.start_time_s);
+            Self::forward_log(&mut c.model, &self.logger);
+            r.map_err(Self::model_failure)?;
         }
-        c.model
-            .update_outputs(&mut c.values)
-            .map_err(Self::model_failure)?;
+        let r = c.model.update_outputs(&mut c.values);
+        Self::forward_log(&mut c.model, &self.logger);
+        r.map_err(Self::model_failure)?;
+        // Every Real output must be finite. Inputs and parameters were checked when set, and
+        // integers and booleans are finite by construction, so one pass over all values
+        // (a branch-free reduction) finds any output that is not.
+        if c.values
+            .as_slice()
+            .iter()
+            .fold(false, |bad, x| bad | !x.is_finite())
+        {
+            return Err(Self::non_finite_output(&c.values));
+        }
         self.outputs_dirty = false;
         Ok(())
+    }
+
+    /// Which output is not finite (after the fast check found one).
+    #[cold]
+    #[inline(never)]
+    fn non_finite_output(values: &Values) -> Failure {
+        let table = M::variables();
+        let found = values
+            .as_slice()
+            .iter()
+            .zip(table)
+            .find(|(x, _)| !x.is_finite());
+        match found {
+            Some((x, v)) => err(format!(
+                "{} computed `{}` = {x}, not a finite number ({:?} {:?})",
+                M::MODEL_IDENTIFIER,
+                v.name,
+                v.causality,
+                v.var_type
+            )),
+            None => err("an output is not finite"),
+        }
+    }
+
+    /// Sends the model's pending messages to the host.
+    #[inline(always)]
+    fn forward_log(model: &mut M, logger: &Logger) {
+        let messages = model.take_log();
+        if !messages.is_empty() {
+            Self::send_log(logger, messages);
+        }
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn send_log(logger: &Logger, messages: Vec<LogMessage>) {
+        for m in messages {
+            let status = match m.level {
+                LogLevel::Event => fmi2OK,
+                LogLevel::Warning => fmi2Warning,
+            };
+            logger.log(status, &m.text);
+        }
     }
 
     /// fmi2ExitInitializationMode.
@@ -280,7 +333,9 @@ impl<M: Model> Instance<M> {
         if (t - c.time_s).abs() > tol {
             Self::time_jump(&self.logger, t, c.time_s);
         }
-        match c.model.do_step(&c.values, t, h) {
+        let r = c.model.do_step(&c.values, t, h);
+        Self::forward_log(&mut c.model, &self.logger);
+        match r {
             Ok(()) => {
                 // t + h from the master's own communication point: never accumulated here.
                 c.time_s = t + h;

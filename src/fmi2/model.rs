@@ -15,6 +15,39 @@ pub enum ModelError {
     Error(String),
 }
 
+impl<E: crate::validation::ErrorClass> From<E> for ModelError {
+    /// The one mapping of core errors to FMI meaning: an error that a smaller step may cure
+    /// (a solver that did not converge) is [`ModelError::Discard`], any other (bad input,
+    /// named in the message) is [`ModelError::Error`]. FMU crates then write `?`.
+    fn from(e: E) -> Self {
+        if e.may_succeed_with_smaller_step() {
+            ModelError::Discard(e.to_string())
+        } else {
+            ModelError::Error(e.to_string())
+        }
+    }
+}
+
+/// How much a [`LogMessage`] matters to the host.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum LogLevel {
+    /// An event (a phase change, a rebuilt table): sent as fmi2OK under `logEvents`, so only
+    /// when the host has switched debug logging on.
+    Event,
+    /// Something the host should know (a clamped input, a model limit reached): sent as
+    /// fmi2Warning under `logStatusWarning`, always. The call's status stays fmi2OK.
+    Warning,
+}
+
+/// A message from a model to the host's FMI logger (see [`Model::take_log`]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct LogMessage {
+    /// Event or warning.
+    pub level: LogLevel,
+    /// The text, naming the variables concerned.
+    pub text: String,
+}
+
 /// A co-simulation model. It knows nothing of FMI calls: it reads and writes [`Values`].
 ///
 /// The model is `Clone + Serialize` so that the export layer can get, set and serialize its
@@ -57,5 +90,12 @@ pub trait Model: Clone + Serialize + DeserializeOwned + Send + 'static {
     /// means the last communication point, which is the answer otherwise.
     fn last_successful_time_s(&self) -> Option<f64> {
         None
+    }
+
+    /// The messages the model wants sent to the host since the last call. The export layer
+    /// asks after every `initialize`, `update_outputs` and `do_step` and sends each through
+    /// the FMI logger with the instance's name. The default has none (and costs nothing).
+    fn take_log(&mut self) -> Vec<LogMessage> {
+        Vec::new()
     }
 }

@@ -151,6 +151,12 @@ impl Values {
         self.data[vr.into()] = if value { 1.0 } else { 0.0 };
     }
 
+    /// All values, indexed by value reference.
+    #[inline]
+    pub fn as_slice(&self) -> &[f64] {
+        &self.data
+    }
+
     /// Number of variables.
     pub fn len(&self) -> usize {
         self.data.len()

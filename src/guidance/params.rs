@@ -92,47 +92,54 @@ pub struct GuidanceParams {
     pub insertion_throttle: f64,
 }
 
+/// One degree in radians.
+const DEG: f64 = std::f64::consts::PI / 180.0;
+
+impl GuidanceParams {
+    /// The defaults (the FMU's parameter starts are these).
+    pub const DEFAULT: Self = Self {
+        target_periapsis_altitude_m: 100e3,
+        target_apoapsis_altitude_m: 400e3,
+        target_inclination_rad: 30.4 * DEG,
+        launch_latitude_rad: 30.4 * DEG,
+        burnout_altitude_m: 100e3,
+        transfer_apoapsis_bias_m: 20e3,
+        climb_dynamic_pressure_pa: 50e3,
+        max_dynamic_pressure_pa: 60e3,
+        rotation_speed_m_s: 120.0,
+        rotation_pitch_rad: 10.0 * DEG,
+        climb_flight_path_angle_rad: 12.0 * DEG,
+        transition_mach: 6.0,
+        transition_altitude_m: 40e3,
+        transition_air_flow_kg_s: 0.0,
+        flight_path_gain_1_s: 0.5,
+        q_time_constant_s: 4.0,
+        q_integral_gain_1_s2: 0.02,
+        max_q_flight_path_angle_rad: 45.0 * DEG,
+        q_throttle_gain: 30.0,
+        pullup_flight_path_angle_rad: 15.0 * DEG,
+        max_alpha_rad: 10.0 * DEG,
+        max_normal_load_factor: 2.5,
+        max_axial_load_factor: 4.0,
+        lift_slope_area_m2_rad: 1750.0,
+        elevon_moment_m3_rad: -21000.0,
+        max_elevon_rad: 20.0 * DEG,
+        max_control_moment_nm: 5e6,
+        blend_low_dynamic_pressure_pa: 500.0,
+        blend_high_dynamic_pressure_pa: 5e3,
+        pitch_inertia_kg_m2: 8e7,
+        pitch_natural_frequency_rad_s: 1.5,
+        pitch_damping_ratio: 0.9,
+        pitch_integral_rate_1_s: 0.3,
+        max_integral_rad_s2: 0.05,
+        design_mixture_ratio: 6.0,
+        insertion_throttle: 0.1,
+    };
+}
+
 impl Default for GuidanceParams {
     fn default() -> Self {
-        let deg = std::f64::consts::PI / 180.0;
-        Self {
-            target_periapsis_altitude_m: 100e3,
-            target_apoapsis_altitude_m: 400e3,
-            target_inclination_rad: 30.4 * deg,
-            launch_latitude_rad: 30.4 * deg,
-            burnout_altitude_m: 100e3,
-            transfer_apoapsis_bias_m: 20e3,
-            climb_dynamic_pressure_pa: 50e3,
-            max_dynamic_pressure_pa: 60e3,
-            rotation_speed_m_s: 120.0,
-            rotation_pitch_rad: 10.0 * deg,
-            climb_flight_path_angle_rad: 12.0 * deg,
-            transition_mach: 6.0,
-            transition_altitude_m: 40e3,
-            transition_air_flow_kg_s: 0.0,
-            flight_path_gain_1_s: 0.5,
-            q_time_constant_s: 4.0,
-            q_integral_gain_1_s2: 0.02,
-            max_q_flight_path_angle_rad: 45.0 * deg,
-            q_throttle_gain: 30.0,
-            pullup_flight_path_angle_rad: 15.0 * deg,
-            max_alpha_rad: 10.0 * deg,
-            max_normal_load_factor: 2.5,
-            max_axial_load_factor: 4.0,
-            lift_slope_area_m2_rad: 1750.0,
-            elevon_moment_m3_rad: -21000.0,
-            max_elevon_rad: 20.0 * deg,
-            max_control_moment_nm: 5e6,
-            blend_low_dynamic_pressure_pa: 500.0,
-            blend_high_dynamic_pressure_pa: 5e3,
-            pitch_inertia_kg_m2: 8e7,
-            pitch_natural_frequency_rad_s: 1.5,
-            pitch_damping_ratio: 0.9,
-            pitch_integral_rate_1_s: 0.3,
-            max_integral_rad_s2: 0.05,
-            design_mixture_ratio: 6.0,
-            insertion_throttle: 0.1,
-        }
+        Self::DEFAULT
     }
 }
 
@@ -153,4 +160,12 @@ pub enum GuidanceError {
         /// Its value.
         value: f64,
     },
+}
+
+impl crate::validation::ErrorClass for GuidanceError {
+    /// Every guidance error is bad input (a parameter, an unknown or non-finite input): a
+    /// smaller step does not help.
+    fn may_succeed_with_smaller_step(&self) -> bool {
+        false
+    }
 }

@@ -1,5 +1,7 @@
 //! The errors of the thermochemistry core.
 
+use crate::validation::ErrorClass;
+
 /// Why a thermochemistry call failed.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum ThermoError {
@@ -51,7 +53,9 @@ pub enum ThermoError {
         /// Upper limit of the fit, K.
         t_max_k: f64,
     },
-    /// The equilibrium iteration did not converge (the FMU layer maps this to fmi2Discard).
+    /// The equilibrium iteration did not converge. A convergence failure
+    /// ([`ThermoError::is_convergence_failure`]), so through [`ErrorClass`] the FMI layer maps it
+    /// to fmi2Discard.
     #[error("{problem} equilibrium did not converge in {iterations} iterations (last correction {residual:.3e})")]
     NotConverged {
         /// Which problem: "TP", "HP", "SP", a nozzle station, ...
@@ -79,6 +83,13 @@ impl ThermoError {
             self,
             ThermoError::NotConverged { .. } | ThermoError::Singular { .. }
         )
+    }
+}
+
+impl ErrorClass for ThermoError {
+    /// A convergence failure may clear at another operating point; bad input never does.
+    fn may_succeed_with_smaller_step(&self) -> bool {
+        self.is_convergence_failure()
     }
 }
 
