@@ -1,50 +1,48 @@
-//! The variable table of `guidance` (value reference = position). Parameter starts are the
-//! defaults of `arcc::guidance::GuidanceParams` (a test checks they agree).
+//! The variable table of `guidance` (value reference = position). Parameter starts are
+//! [`arcc::guidance::GuidanceParams::DEFAULT`].
 
-use std::f64::consts::PI;
-
-const DEG: f64 = PI / 180.0;
+use arcc::guidance::GuidanceParams as P;
 
 arcc::fmi2_variables! {
     // Parameters: the target
-    target_periapsis_altitude_m: Real, Parameter, Fixed, "m", start Some(100000.0), "Target periapsis altitude above the equatorial radius (80..2000 km, not above the apoapsis)";
-    target_apoapsis_altitude_m: Real, Parameter, Fixed, "m", start Some(400000.0), "Target apoapsis altitude above the equatorial radius";
-    target_inclination_rad: Real, Parameter, Fixed, "rad", start Some(30.4 * DEG), "Target inclination; reached by the runway heading (no out-of-plane steering), so it must not be below |launch_latitude_rad|";
-    launch_latitude_rad: Real, Parameter, Fixed, "rad", start Some(30.4 * DEG), "Geodetic latitude of the runway (as in vehicle_dynamics)";
-    burnout_altitude_m: Real, Parameter, Fixed, "m", start Some(100000.0), "Altitude of the ascent burn's cutoff, the transfer orbit's periapsis (60 km .. target periapsis)";
-    transfer_apoapsis_bias_m: Real, Parameter, Fixed, "m", start Some(20000.0), "Transfer orbit apoapsis above the target apoapsis; the insertion starts at the target radius";
+    target_periapsis_altitude_m: Real, Parameter, Fixed, "m", start Some(P::DEFAULT.target_periapsis_altitude_m), "Target periapsis altitude above the equatorial radius (80..2000 km, not above the apoapsis)";
+    target_apoapsis_altitude_m: Real, Parameter, Fixed, "m", start Some(P::DEFAULT.target_apoapsis_altitude_m), "Target apoapsis altitude above the equatorial radius";
+    target_inclination_rad: Real, Parameter, Fixed, "rad", start Some(P::DEFAULT.target_inclination_rad), "Target inclination; reached by the runway heading (no out-of-plane steering), so it must not be below |launch_latitude_rad|";
+    launch_latitude_rad: Real, Parameter, Fixed, "rad", start Some(P::DEFAULT.launch_latitude_rad), "Geodetic latitude of the runway (as in vehicle_dynamics)";
+    burnout_altitude_m: Real, Parameter, Fixed, "m", start Some(P::DEFAULT.burnout_altitude_m), "Altitude of the ascent burn's cutoff, the transfer orbit's periapsis (60 km .. target periapsis)";
+    transfer_apoapsis_bias_m: Real, Parameter, Fixed, "m", start Some(P::DEFAULT.transfer_apoapsis_bias_m), "Transfer orbit apoapsis above the target apoapsis; the insertion starts at the target radius";
     // Parameters: atmospheric phases
-    climb_dynamic_pressure_pa: Real, Parameter, Fixed, "Pa", start Some(50000.0), "Dynamic pressure held in the constant-q acceleration";
-    max_dynamic_pressure_pa: Real, Parameter, Fixed, "Pa", start Some(60000.0), "Largest dynamic pressure; thrust is bled above it";
-    rotation_speed_m_s: Real, Parameter, Fixed, "m/s", start Some(120.0), "Runway speed at which the rotation starts";
-    rotation_pitch_rad: Real, Parameter, Fixed, "rad", start Some(10.0 * DEG), "Pitch held in the rotation";
-    climb_flight_path_angle_rad: Real, Parameter, Fixed, "rad", start Some(12.0 * DEG), "Flight-path angle of the climb-out";
-    transition_mach: Real, Parameter, Fixed, "", start Some(6.0), "Mach number that ends the constant-q acceleration";
-    transition_altitude_m: Real, Parameter, Fixed, "m", start Some(40000.0), "Altitude that ends the constant-q acceleration (whichever comes first)";
-    transition_air_flow_kg_s: Real, Parameter, Fixed, "kg/s", start Some(0.0), "Engine criterion: transition when the air flow falls below this after exceeding it (0: off)";
-    flight_path_gain_1_s: Real, Parameter, Fixed, "1/s", start Some(0.5), "Flight-path loop gain, d(gamma)/dt = k (gamma_cmd - gamma)";
-    q_time_constant_s: Real, Parameter, Fixed, "s", start Some(4.0), "Time constant of the dynamic-pressure loop";
-    q_integral_gain_1_s2: Real, Parameter, Fixed, "1/s2", start Some(0.02), "Integral gain of the dynamic-pressure loop";
-    max_q_flight_path_angle_rad: Real, Parameter, Fixed, "rad", start Some(45.0 * DEG), "Steepest flight-path angle the constant-q law asks for";
-    q_throttle_gain: Real, Parameter, Fixed, "", start Some(30.0), "Throttle reduction per unit relative dynamic-pressure excess";
-    pullup_flight_path_angle_rad: Real, Parameter, Fixed, "rad", start Some(15.0 * DEG), "Flight-path angle that ends the pull-up";
-    max_alpha_rad: Real, Parameter, Fixed, "rad", start Some(10.0 * DEG), "Largest angle of attack commanded in the air";
-    max_normal_load_factor: Real, Parameter, Fixed, "", start Some(2.5), "Largest normal load factor from lift (g)";
-    max_axial_load_factor: Real, Parameter, Fixed, "", start Some(4.0), "Largest axial acceleration in rocket flight (g), by throttling";
-    lift_slope_area_m2_rad: Real, Parameter, Fixed, "m2/rad", start Some(1750.0), "Guidance lift model: reference area times lift-curve slope";
+    climb_dynamic_pressure_pa: Real, Parameter, Fixed, "Pa", start Some(P::DEFAULT.climb_dynamic_pressure_pa), "Dynamic pressure held in the constant-q acceleration";
+    max_dynamic_pressure_pa: Real, Parameter, Fixed, "Pa", start Some(P::DEFAULT.max_dynamic_pressure_pa), "Largest dynamic pressure; thrust is bled above it";
+    rotation_speed_m_s: Real, Parameter, Fixed, "m/s", start Some(P::DEFAULT.rotation_speed_m_s), "Runway speed at which the rotation starts";
+    rotation_pitch_rad: Real, Parameter, Fixed, "rad", start Some(P::DEFAULT.rotation_pitch_rad), "Pitch held in the rotation";
+    climb_flight_path_angle_rad: Real, Parameter, Fixed, "rad", start Some(P::DEFAULT.climb_flight_path_angle_rad), "Flight-path angle of the climb-out";
+    transition_mach: Real, Parameter, Fixed, "", start Some(P::DEFAULT.transition_mach), "Mach number that ends the constant-q acceleration";
+    transition_altitude_m: Real, Parameter, Fixed, "m", start Some(P::DEFAULT.transition_altitude_m), "Altitude that ends the constant-q acceleration (whichever comes first)";
+    transition_air_flow_kg_s: Real, Parameter, Fixed, "kg/s", start Some(P::DEFAULT.transition_air_flow_kg_s), "Engine criterion: transition when the air flow falls below this after exceeding it (0: off)";
+    flight_path_gain_1_s: Real, Parameter, Fixed, "1/s", start Some(P::DEFAULT.flight_path_gain_1_s), "Flight-path loop gain, d(gamma)/dt = k (gamma_cmd - gamma)";
+    q_time_constant_s: Real, Parameter, Fixed, "s", start Some(P::DEFAULT.q_time_constant_s), "Time constant of the dynamic-pressure loop";
+    q_integral_gain_1_s2: Real, Parameter, Fixed, "1/s2", start Some(P::DEFAULT.q_integral_gain_1_s2), "Integral gain of the dynamic-pressure loop";
+    max_q_flight_path_angle_rad: Real, Parameter, Fixed, "rad", start Some(P::DEFAULT.max_q_flight_path_angle_rad), "Steepest flight-path angle the constant-q law asks for";
+    q_throttle_gain: Real, Parameter, Fixed, "", start Some(P::DEFAULT.q_throttle_gain), "Throttle reduction per unit relative dynamic-pressure excess";
+    pullup_flight_path_angle_rad: Real, Parameter, Fixed, "rad", start Some(P::DEFAULT.pullup_flight_path_angle_rad), "Flight-path angle that ends the pull-up";
+    max_alpha_rad: Real, Parameter, Fixed, "rad", start Some(P::DEFAULT.max_alpha_rad), "Largest angle of attack commanded in the air";
+    max_normal_load_factor: Real, Parameter, Fixed, "", start Some(P::DEFAULT.max_normal_load_factor), "Largest normal load factor from lift (g)";
+    max_axial_load_factor: Real, Parameter, Fixed, "", start Some(P::DEFAULT.max_axial_load_factor), "Largest axial acceleration in rocket flight (g), by throttling";
+    lift_slope_area_m2_rad: Real, Parameter, Fixed, "m2/rad", start Some(P::DEFAULT.lift_slope_area_m2_rad), "Guidance lift model: reference area times lift-curve slope";
     // Parameters: attitude control
-    elevon_moment_m3_rad: Real, Parameter, Fixed, "m3/rad", start Some(-21000.0), "Elevon moment per dynamic pressure per radian, S c Cm_delta (its sign sets the elevon convention)";
-    max_elevon_rad: Real, Parameter, Fixed, "rad", start Some(20.0 * DEG), "Largest elevon deflection";
-    max_control_moment_nm: Real, Parameter, Fixed, "N.m", start Some(5.0e6), "Largest reaction-control pitching moment";
-    blend_low_dynamic_pressure_pa: Real, Parameter, Fixed, "Pa", start Some(500.0), "Below this dynamic pressure only reaction control is used";
-    blend_high_dynamic_pressure_pa: Real, Parameter, Fixed, "Pa", start Some(5000.0), "Above this dynamic pressure only the elevon is used";
-    pitch_inertia_kg_m2: Real, Parameter, Fixed, "kg.m2", start Some(8.0e7), "Pitch moment of inertia the controller assumes";
-    pitch_natural_frequency_rad_s: Real, Parameter, Fixed, "rad/s", start Some(1.5), "Natural frequency of the pitch loop";
-    pitch_damping_ratio: Real, Parameter, Fixed, "", start Some(0.9), "Damping ratio of the pitch loop";
-    pitch_integral_rate_1_s: Real, Parameter, Fixed, "1/s", start Some(0.3), "Integral gain of the pitch loop relative to the proportional one";
-    max_integral_rad_s2: Real, Parameter, Fixed, "rad/s2", start Some(0.05), "Anti-windup clamp of the pitch integral (angular acceleration)";
-    design_mixture_ratio: Real, Parameter, Fixed, "", start Some(6.0), "Rocket mixture ratio (O/F) commanded";
-    insertion_throttle: Real, Parameter, Fixed, "", start Some(0.1), "Throttle of the orbit insertion burn";
+    elevon_moment_m3_rad: Real, Parameter, Fixed, "m3/rad", start Some(P::DEFAULT.elevon_moment_m3_rad), "Elevon moment per dynamic pressure per radian, S c Cm_delta (its sign sets the elevon convention)";
+    max_elevon_rad: Real, Parameter, Fixed, "rad", start Some(P::DEFAULT.max_elevon_rad), "Largest elevon deflection";
+    max_control_moment_nm: Real, Parameter, Fixed, "N.m", start Some(P::DEFAULT.max_control_moment_nm), "Largest reaction-control pitching moment";
+    blend_low_dynamic_pressure_pa: Real, Parameter, Fixed, "Pa", start Some(P::DEFAULT.blend_low_dynamic_pressure_pa), "Below this dynamic pressure only reaction control is used";
+    blend_high_dynamic_pressure_pa: Real, Parameter, Fixed, "Pa", start Some(P::DEFAULT.blend_high_dynamic_pressure_pa), "Above this dynamic pressure only the elevon is used";
+    pitch_inertia_kg_m2: Real, Parameter, Fixed, "kg.m2", start Some(P::DEFAULT.pitch_inertia_kg_m2), "Pitch moment of inertia the controller assumes";
+    pitch_natural_frequency_rad_s: Real, Parameter, Fixed, "rad/s", start Some(P::DEFAULT.pitch_natural_frequency_rad_s), "Natural frequency of the pitch loop";
+    pitch_damping_ratio: Real, Parameter, Fixed, "", start Some(P::DEFAULT.pitch_damping_ratio), "Damping ratio of the pitch loop";
+    pitch_integral_rate_1_s: Real, Parameter, Fixed, "1/s", start Some(P::DEFAULT.pitch_integral_rate_1_s), "Integral gain of the pitch loop relative to the proportional one";
+    max_integral_rad_s2: Real, Parameter, Fixed, "rad/s2", start Some(P::DEFAULT.max_integral_rad_s2), "Anti-windup clamp of the pitch integral (angular acceleration)";
+    design_mixture_ratio: Real, Parameter, Fixed, "", start Some(P::DEFAULT.design_mixture_ratio), "Rocket mixture ratio (O/F) commanded";
+    insertion_throttle: Real, Parameter, Fixed, "", start Some(P::DEFAULT.insertion_throttle), "Throttle of the orbit insertion burn";
     // Inputs: navigation (vehicle_dynamics outputs) and engine
     altitude_m: Real, Input, Continuous, "m", start Some(0.0), "Geodetic altitude";
     speed_m_s: Real, Input, Continuous, "m/s", start Some(0.0), "Earth-relative speed";

@@ -1,36 +1,16 @@
 //! The committed modelDescription.xml must agree with the code's variable table, value
 //! references, causality, variability, types, units, starts and GUID; the parameter starts
-//! must be the core's defaults.
+//! must be the core's defaults; an impossible target fails initialization by name.
 
-use arcc::fmi2::{description, Model, Values};
-use arcc::guidance::GuidanceParams;
+use arcc::fmi2::{Model, Values};
 use guidance::GuidanceFmu as M;
 
-const ID: &str = "guidance";
-
-#[test]
-fn model_description_matches_code() {
-    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
-    arcc::fmi2::description::check_committed::<M>(&root, ID);
-}
-
-#[test]
-fn parameter_starts_are_the_core_defaults() {
-    let values = Values::from_table(M::variables());
-    assert_eq!(guidance::params(&values), GuidanceParams::default());
-}
-
-#[test]
-fn documentation_page_lists_every_variable() {
-    let html = description::documentation_html::<M>();
-    for v in guidance::VARIABLES {
-        assert!(
-            html.contains(&format!("<code>{}</code>", v.name)),
-            "{}",
-            v.name
-        );
-    }
-}
+arcc::standard_tests!(
+    guidance::Mapping,
+    "guidance",
+    defaults = arcc::guidance::GuidanceParams::DEFAULT,
+    ranges coupled [],
+);
 
 #[test]
 fn impossible_target_fails_initialization_naming_the_parameter() {

@@ -1,12 +1,15 @@
 //! The variable table of `rocket_engine`: the arcc_engine interface (docs/interfaces.md).
+//! Parameter starts are [`RocketEngineParams::DEFAULT`].
+
+use arcc::engine::RocketEngineParams as P;
 
 arcc::fmi2_variables! {
-    strut_count: Integer, Parameter, Fixed, "", start Some(8.0), min 1.0, max 64.0, "Number of struts, one rocket engine each";
-    rocket_throat_area_m2: Real, Parameter, Fixed, "m2", start Some(0.035), min 1.0e-6, "Throat area of one rocket engine";
-    chamber_pressure_max_pa: Real, Parameter, Fixed, "Pa", start Some(1.0e7), min 2.0e5, max 3.0e7, "Chamber pressure at full throttle";
-    chamber_pressure_min_pa: Real, Parameter, Fixed, "Pa", start Some(1.0e6), min 1.0e4, max 3.0e7, "Lowest chamber pressure while running";
-    rocket_expansion_ratio: Real, Parameter, Fixed, "", start Some(20.0), min 1.01, max 400.0, "Nozzle area ratio Ae/A*";
-    thrust_offset_m: Real, Parameter, Fixed, "m", start Some(0.0), "Thrust line below the c.g. (nose-up moment for positive thrust)";
+    strut_count: Integer, Parameter, Fixed, "", start Some(P::DEFAULT.strut_count as f64), min 1.0, max 64.0, "Number of struts, one rocket engine each";
+    rocket_throat_area_m2: Real, Parameter, Fixed, "m2", start Some(P::DEFAULT.rocket_throat_area_m2), min 1.0e-6, "Throat area of one rocket engine";
+    chamber_pressure_max_pa: Real, Parameter, Fixed, "Pa", start Some(P::DEFAULT.chamber_pressure_max_pa), min 2.0e5, max 3.0e7, "Chamber pressure at full throttle";
+    chamber_pressure_min_pa: Real, Parameter, Fixed, "Pa", start Some(P::DEFAULT.chamber_pressure_min_pa), min 1.0e4, max 3.0e7, "Lowest chamber pressure while running";
+    rocket_expansion_ratio: Real, Parameter, Fixed, "", start Some(P::DEFAULT.rocket_expansion_ratio), min 1.01, max 400.0, "Nozzle area ratio Ae/A*";
+    thrust_offset_m: Real, Parameter, Fixed, "m", start Some(P::DEFAULT.thrust_offset_m), "Thrust line below the c.g. (nose-up moment for positive thrust)";
     mach: Real, Input, Continuous, "", start Some(0.0), min 0.0, "Flight Mach number (unused by the pure rocket)";
     ambient_pressure_pa: Real, Input, Continuous, "Pa", start Some(101325.0), min 0.0, "Ambient pressure";
     ambient_temperature_k: Real, Input, Continuous, "K", start Some(288.15), min 0.0, "Ambient temperature (unused by the pure rocket)";

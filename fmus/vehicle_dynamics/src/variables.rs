@@ -1,28 +1,28 @@
 //! The variable table of `vehicle_dynamics` (value reference = position).
+//! Parameter starts are [`arcc::dynamics::VehicleParams::DEFAULT`].
 
+use arcc::dynamics::VehicleParams as P;
 use std::f64::consts::PI;
-
-const DEG: f64 = PI / 180.0;
 
 arcc::fmi2_variables! {
     // Parameters
-    launch_latitude_rad: Real, Parameter, Fixed, "rad", start Some(30.4 * DEG), min -PI / 2.0, max PI / 2.0, "Geodetic latitude of the runway start";
-    launch_longitude_rad: Real, Parameter, Fixed, "rad", start Some(130.97 * DEG), min -2.0 * PI, max 2.0 * PI, "Longitude of the runway start";
-    launch_altitude_m: Real, Parameter, Fixed, "m", start Some(0.0), min -500.0, max 10000.0, "Runway height above the WGS-84 ellipsoid; also the ground level everywhere";
-    runway_heading_rad: Real, Parameter, Fixed, "rad", start Some(90.0 * DEG), "Runway heading from north, clockwise";
-    dry_mass_kg: Real, Parameter, Fixed, "kg", start Some(100000.0), min 1.0, "Dry mass (everything but usable propellant)";
-    propellant_mass_kg: Real, Parameter, Fixed, "kg", start Some(250000.0), min 0.0, "Usable propellant at the start; the start mass is dry_mass_kg + propellant_mass_kg";
-    pitch_inertia_kg_m2: Real, Parameter, Fixed, "kg.m2", start Some(8.0e7), min 1.0, "Pitch moment of inertia about the centre of gravity";
-    runway_friction: Real, Parameter, Fixed, "", start Some(0.02), min 0.0, max 1.0, "Rolling friction coefficient of the wheels";
-    max_ground_pitch_rad: Real, Parameter, Fixed, "rad", start Some(12.0 * DEG), min 0.0, max 1.5, "Largest pitch on the ground (tail strike)";
-    j2_enabled: Boolean, Parameter, Fixed, "", start Some(1.0), "Include the J2 zonal term in gravity";
-    max_integration_step_s: Real, Parameter, Fixed, "s", start Some(0.02), min 1.0e-6, max 10.0, "Largest internal RK4 step";
-    start_in_flight: Boolean, Parameter, Fixed, "", start Some(0.0), "Start in flight at the initial_* state instead of at rest on the runway";
-    initial_altitude_m: Real, Parameter, Fixed, "m", start Some(0.0), "In-flight start: geodetic altitude (latitude and longitude are the launch ones)";
-    initial_speed_m_s: Real, Parameter, Fixed, "m/s", start Some(0.0), min 0.0, "In-flight start: Earth-relative speed";
-    initial_flight_path_angle_rad: Real, Parameter, Fixed, "rad", start Some(0.0), min -PI / 2.0, max PI / 2.0, "In-flight start: flight-path angle";
-    initial_heading_rad: Real, Parameter, Fixed, "rad", start Some(90.0 * DEG), "In-flight start: heading of the Earth-relative velocity";
-    initial_pitch_rad: Real, Parameter, Fixed, "rad", start Some(0.0), min -PI, max PI, "In-flight start: pitch above the local horizontal";
+    launch_latitude_rad: Real, Parameter, Fixed, "rad", start Some(P::DEFAULT.launch_latitude_rad), min -PI / 2.0, max PI / 2.0, "Geodetic latitude of the runway start";
+    launch_longitude_rad: Real, Parameter, Fixed, "rad", start Some(P::DEFAULT.launch_longitude_rad), min -2.0 * PI, max 2.0 * PI, "Longitude of the runway start";
+    launch_altitude_m: Real, Parameter, Fixed, "m", start Some(P::DEFAULT.launch_altitude_m), min -500.0, max 10000.0, "Runway height above the WGS-84 ellipsoid; also the ground level everywhere";
+    runway_heading_rad: Real, Parameter, Fixed, "rad", start Some(P::DEFAULT.runway_heading_rad), "Runway heading from north, clockwise";
+    dry_mass_kg: Real, Parameter, Fixed, "kg", start Some(P::DEFAULT.dry_mass_kg), min 1.0, "Dry mass (everything but usable propellant)";
+    propellant_mass_kg: Real, Parameter, Fixed, "kg", start Some(P::DEFAULT.propellant_mass_kg), min 0.0, "Usable propellant at the start; the start mass is dry_mass_kg + propellant_mass_kg";
+    pitch_inertia_kg_m2: Real, Parameter, Fixed, "kg.m2", start Some(P::DEFAULT.pitch_inertia_kg_m2), min 1.0, "Pitch moment of inertia about the centre of gravity";
+    runway_friction: Real, Parameter, Fixed, "", start Some(P::DEFAULT.runway_friction), min 0.0, max 1.0, "Rolling friction coefficient of the wheels";
+    max_ground_pitch_rad: Real, Parameter, Fixed, "rad", start Some(P::DEFAULT.max_ground_pitch_rad), min 0.0, max 1.5, "Largest pitch on the ground (tail strike)";
+    j2_enabled: Boolean, Parameter, Fixed, "", start Some(P::DEFAULT.j2_enabled as u8 as f64), "Include the J2 zonal term in gravity";
+    max_integration_step_s: Real, Parameter, Fixed, "s", start Some(P::DEFAULT.max_integration_step_s), min 1.0e-6, max 10.0, "Largest internal RK4 step";
+    start_in_flight: Boolean, Parameter, Fixed, "", start Some(P::DEFAULT.start_in_flight as u8 as f64), "Start in flight at the initial_* state instead of at rest on the runway";
+    initial_altitude_m: Real, Parameter, Fixed, "m", start Some(P::DEFAULT.initial_altitude_m), "In-flight start: geodetic altitude (latitude and longitude are the launch ones)";
+    initial_speed_m_s: Real, Parameter, Fixed, "m/s", start Some(P::DEFAULT.initial_speed_m_s), min 0.0, "In-flight start: Earth-relative speed";
+    initial_flight_path_angle_rad: Real, Parameter, Fixed, "rad", start Some(P::DEFAULT.initial_flight_path_angle_rad), min -PI / 2.0, max PI / 2.0, "In-flight start: flight-path angle";
+    initial_heading_rad: Real, Parameter, Fixed, "rad", start Some(P::DEFAULT.initial_heading_rad), "In-flight start: heading of the Earth-relative velocity";
+    initial_pitch_rad: Real, Parameter, Fixed, "rad", start Some(P::DEFAULT.initial_pitch_rad), min -PI, max PI, "In-flight start: pitch above the local horizontal";
     // Inputs
     thrust_axial_n: Real, Input, Continuous, "N", start Some(0.0), "Thrust along body x (forward)";
     thrust_normal_n: Real, Input, Continuous, "N", start Some(0.0), "Thrust along body z (toward the upper side)";

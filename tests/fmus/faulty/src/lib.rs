@@ -4,7 +4,7 @@
 //! crosses `terminate_time_s` integrates up to it, returns fmi2Discard, and then reports
 //! fmi2Terminated with that time as fmi2LastSuccessfulTime.
 
-use arcc::fmi2::{Model, ModelError, Values, Variable};
+use arcc::fmi2::{Adapter, CoreModel, ModelError, Values, Variable};
 use serde::{Deserialize, Serialize};
 
 arcc::fmi2_variables! {
@@ -17,16 +17,31 @@ arcc::fmi2_variables! {
     steps: Integer, Output, Discrete, "", start None, "Accepted steps", deps [];
 }
 
+/// When the integrator misbehaves.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Faults {
+    max_step_s: f64,
+    error_time_s: f64,
+    panic_time_s: f64,
+    terminate_time_s: f64,
+}
+
 /// The faulty integrator.
 #[derive(Clone, Serialize, Deserialize)]
 pub struct Faulty {
+    faults: Faults,
     x: f64,
     steps: i32,
     /// Where a step crossing `terminate_time_s` stopped.
     ended_at_s: Option<f64>,
 }
 
-impl Model for Faulty {
+/// The mapping.
+pub struct Mapping;
+
+impl CoreModel for Mapping {
+    type Params = Faults;
+    type Core = Faulty;
     const MODEL_IDENTIFIER: &'static str = "mt_faulty";
     const GUID: &'static str = "{6d1c1f0e-0000-4000-8000-00000000a005}";
     const DESCRIPTION: &'static str =
@@ -35,62 +50,62 @@ impl Model for Faulty {
     fn variables() -> &'static [Variable] {
         VARIABLES
     }
-    fn new() -> Self {
-        Faulty {
+    fn params(v: &Values) -> Faults {
+        arcc::read_fields! { v, Vr, Faults {
+            max_step_s, error_time_s, panic_time_s, terminate_time_s,
+        } }
+    }
+    fn build(faults: &Faults, _: &Values, _: f64) -> Result<Faulty, ModelError> {
+        let faults = faults.clone();
+        Ok(Faulty {
+            faults,
             x: 0.0,
             steps: 0,
             ended_at_s: None,
-        }
+        })
     }
-    fn initialize(&mut self, _: &Values, _: f64) -> Result<(), ModelError> {
-        self.x = 0.0;
-        self.steps = 0;
-        self.ended_at_s = None;
+    fn outputs(s: &mut Faulty, v: &mut Values) -> Result<(), ModelError> {
+        arcc::write_fields! { v, s, Vr, [
+            x, steps,
+        ] }
         Ok(())
     }
-    fn update_outputs(&mut self, v: &mut Values) -> Result<(), ModelError> {
-        v.set_real(Vr::x, self.x);
-        v.set_integer(Vr::steps, self.steps);
-        Ok(())
-    }
-    fn do_step(&mut self, v: &Values, t: f64, h: f64) -> Result<(), ModelError> {
-        if h > v.real(Vr::max_step_s) * (1.0 + 1e-12) {
+    fn step(s: &mut Faulty, v: &Values, t: f64, h: f64) -> Result<(), ModelError> {
+        let f = &s.faults;
+        if h > f.max_step_s * (1.0 + 1e-12) {
+            let max = f.max_step_s;
             return Err(ModelError::Discard(format!(
-                "step {h} s is longer than max_step_s = {} s",
-                v.real(Vr::max_step_s)
+                "step {h} s is longer than max_step_s = {max} s"
             )));
         }
-        if t + h >= v.real(Vr::error_time_s) * (1.0 - 1e-12) {
+        if t + h >= f.error_time_s * (1.0 - 1e-12) {
+            let at = f.error_time_s;
             return Err(ModelError::Error(format!(
-                "planned failure at error_time_s = {} s",
-                v.real(Vr::error_time_s)
+                "planned failure at error_time_s = {at} s"
             )));
         }
-        if t + h >= v.real(Vr::panic_time_s) * (1.0 - 1e-12) {
-            panic!(
-                "planned panic at panic_time_s = {} s",
-                v.real(Vr::panic_time_s)
-            );
+        if t + h >= f.panic_time_s * (1.0 - 1e-12) {
+            panic!("planned panic at panic_time_s = {} s", f.panic_time_s);
         }
-        let end_s = v.real(Vr::terminate_time_s);
-        if self.ended_at_s.is_some() || t + h > end_s * (1.0 + 1e-12) {
-            let reached = self.ended_at_s.unwrap_or(end_s).max(t);
-            self.x += v.real(Vr::u) * (reached - t);
-            self.ended_at_s = Some(reached);
+        let end_s = f.terminate_time_s;
+        if s.ended_at_s.is_some() || t + h > end_s * (1.0 + 1e-12) {
+            let reached = s.ended_at_s.unwrap_or(end_s).max(t);
+            s.x += v.real(Vr::u) * (reached - t);
+            s.ended_at_s = Some(reached);
             return Err(ModelError::Discard(format!(
                 "the simulation ends at terminate_time_s = {end_s} s"
             )));
         }
-        self.x += v.real(Vr::u) * h;
-        self.steps += 1;
+        s.x += v.real(Vr::u) * h;
+        s.steps += 1;
         Ok(())
     }
-    fn terminated(&self) -> bool {
-        self.ended_at_s.is_some()
+    fn terminated(s: &Faulty) -> bool {
+        s.ended_at_s.is_some()
     }
-    fn last_successful_time_s(&self) -> Option<f64> {
-        self.ended_at_s
+    fn last_successful_time_s(s: &Faulty) -> Option<f64> {
+        s.ended_at_s
     }
 }
 
-arcc::export_fmi2!(Faulty);
+arcc::export_fmi2!(Adapter<Mapping>);

@@ -1,6 +1,6 @@
 //! Test FMU `mt_gain`: `y = k u + b`, with direct feedthrough from `u` to `y`.
 
-use arcc::fmi2::{Model, ModelError, Values, Variable};
+use arcc::fmi2::{Adapter, CoreModel, ModelError, Values, Variable};
 use serde::{Deserialize, Serialize};
 
 arcc::fmi2_variables! {
@@ -10,11 +10,19 @@ arcc::fmi2_variables! {
     y: Real, Output, Continuous, "", start None, "Output k u + b", deps [u];
 }
 
-/// The gain.
-#[derive(Clone, Serialize, Deserialize)]
-pub struct Gain;
+/// The gain and its bias: the parameters are the whole model.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Gain {
+    k: f64,
+    b: f64,
+}
 
-impl Model for Gain {
+/// The mapping.
+pub struct Mapping;
+
+impl CoreModel for Mapping {
+    type Params = Gain;
+    type Core = Gain;
     const MODEL_IDENTIFIER: &'static str = "mt_gain";
     const GUID: &'static str = "{6d1c1f0e-0000-4000-8000-00000000a001}";
     const DESCRIPTION: &'static str = "Test gain with direct feedthrough";
@@ -22,20 +30,18 @@ impl Model for Gain {
     fn variables() -> &'static [Variable] {
         VARIABLES
     }
-    fn new() -> Self {
-        Gain
+    fn params(v: &Values) -> Gain {
+        arcc::read_fields! { v, Vr, Gain {
+            k, b,
+        } }
     }
-    fn initialize(&mut self, _: &Values, _: f64) -> Result<(), ModelError> {
-        Ok(())
+    fn build(p: &Gain, _: &Values, _: f64) -> Result<Gain, ModelError> {
+        Ok(p.clone())
     }
-    fn update_outputs(&mut self, v: &mut Values) -> Result<(), ModelError> {
-        let y = v.real(Vr::k) * v.real(Vr::u) + v.real(Vr::b);
-        v.set_real(Vr::y, y);
-        Ok(())
-    }
-    fn do_step(&mut self, _: &Values, _: f64, _: f64) -> Result<(), ModelError> {
+    fn outputs(g: &mut Gain, v: &mut Values) -> Result<(), ModelError> {
+        v.set_real(Vr::y, g.k * v.real(Vr::u) + g.b);
         Ok(())
     }
 }
 
-arcc::export_fmi2!(Gain);
+arcc::export_fmi2!(Adapter<Mapping>);

@@ -1,8 +1,7 @@
 //! Test FMU `mt_integrator`: `x' = u`, exact for the input held over the step; `x` has no
 //! direct feedthrough.
 
-use arcc::fmi2::{Model, ModelError, Values, Variable};
-use serde::{Deserialize, Serialize};
+use arcc::fmi2::{Adapter, CoreModel, ModelError, Values, Variable};
 
 arcc::fmi2_variables! {
     u: Real, Input, Continuous, "", start Some(0.0), "Rate";
@@ -10,13 +9,12 @@ arcc::fmi2_variables! {
     x: Real, Output, Continuous, "", start None, "Integral of u", deps [];
 }
 
-/// The integrator.
-#[derive(Clone, Serialize, Deserialize)]
-pub struct Integrator {
-    x: f64,
-}
+/// The mapping: the parameter is `x0`, the core is the state `x`.
+pub struct Mapping;
 
-impl Model for Integrator {
+impl CoreModel for Mapping {
+    type Params = f64;
+    type Core = f64;
     const MODEL_IDENTIFIER: &'static str = "mt_integrator";
     const GUID: &'static str = "{6d1c1f0e-0000-4000-8000-00000000a002}";
     const DESCRIPTION: &'static str = "Test integrator";
@@ -24,21 +22,20 @@ impl Model for Integrator {
     fn variables() -> &'static [Variable] {
         VARIABLES
     }
-    fn new() -> Self {
-        Integrator { x: 0.0 }
+    fn params(v: &Values) -> f64 {
+        v.real(Vr::x0)
     }
-    fn initialize(&mut self, v: &Values, _: f64) -> Result<(), ModelError> {
-        self.x = v.real(Vr::x0);
+    fn build(x0: &f64, _: &Values, _: f64) -> Result<f64, ModelError> {
+        Ok(*x0)
+    }
+    fn outputs(x: &mut f64, v: &mut Values) -> Result<(), ModelError> {
+        v.set_real(Vr::x, *x);
         Ok(())
     }
-    fn update_outputs(&mut self, v: &mut Values) -> Result<(), ModelError> {
-        v.set_real(Vr::x, self.x);
-        Ok(())
-    }
-    fn do_step(&mut self, v: &Values, _: f64, h: f64) -> Result<(), ModelError> {
-        self.x += v.real(Vr::u) * h;
+    fn step(x: &mut f64, v: &Values, _: f64, h: f64) -> Result<(), ModelError> {
+        *x += v.real(Vr::u) * h;
         Ok(())
     }
 }
 
-arcc::export_fmi2!(Integrator);
+arcc::export_fmi2!(Adapter<Mapping>);

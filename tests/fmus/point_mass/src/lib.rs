@@ -1,7 +1,7 @@
 //! Test FMU `mt_point_mass`: vertical flight of a point mass under thrust and constant
 //! gravity, exact for inputs held over the step. Outputs depend on the state only.
 
-use arcc::fmi2::{Model, ModelError, Values, Variable};
+use arcc::fmi2::{Adapter, CoreModel, ModelError, Values, Variable};
 use serde::{Deserialize, Serialize};
 
 /// Standard gravity (m/s2), CGPM 1901.
@@ -17,6 +17,13 @@ arcc::fmi2_variables! {
     mass_kg: Real, Output, Continuous, "kg", start None, "Mass", deps [];
 }
 
+/// The start.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Start {
+    mass0_kg: f64,
+    altitude0_m: f64,
+}
+
 /// The point mass.
 #[derive(Clone, Serialize, Deserialize)]
 pub struct PointMass {
@@ -25,7 +32,12 @@ pub struct PointMass {
     mass_kg: f64,
 }
 
-impl Model for PointMass {
+/// The mapping.
+pub struct Mapping;
+
+impl CoreModel for Mapping {
+    type Params = Start;
+    type Core = PointMass;
     const MODEL_IDENTIFIER: &'static str = "mt_point_mass";
     const GUID: &'static str = "{6d1c1f0e-0000-4000-8000-00000000a004}";
     const DESCRIPTION: &'static str = "Test vertical point mass";
@@ -33,35 +45,35 @@ impl Model for PointMass {
     fn variables() -> &'static [Variable] {
         VARIABLES
     }
-    fn new() -> Self {
-        PointMass {
-            altitude_m: 0.0,
-            speed_m_s: 0.0,
-            mass_kg: 1.0,
-        }
+    fn params(v: &Values) -> Start {
+        arcc::read_fields! { v, Vr, Start {
+            mass0_kg, altitude0_m,
+        } }
     }
-    fn initialize(&mut self, v: &Values, _: f64) -> Result<(), ModelError> {
-        if v.real(Vr::mass0_kg) <= 0.0 {
+    fn build(p: &Start, _: &Values, _: f64) -> Result<PointMass, ModelError> {
+        if p.mass0_kg <= 0.0 {
             return Err(ModelError::Error("mass0_kg must be positive".into()));
         }
-        self.altitude_m = v.real(Vr::altitude0_m);
-        self.speed_m_s = 0.0;
-        self.mass_kg = v.real(Vr::mass0_kg);
+        let (altitude_m, mass_kg) = (p.altitude0_m, p.mass0_kg);
+        Ok(PointMass {
+            altitude_m,
+            speed_m_s: 0.0,
+            mass_kg,
+        })
+    }
+    fn outputs(s: &mut PointMass, v: &mut Values) -> Result<(), ModelError> {
+        arcc::write_fields! { v, s, Vr, [
+            altitude_m, speed_m_s, mass_kg,
+        ] }
         Ok(())
     }
-    fn update_outputs(&mut self, v: &mut Values) -> Result<(), ModelError> {
-        v.set_real(Vr::altitude_m, self.altitude_m);
-        v.set_real(Vr::speed_m_s, self.speed_m_s);
-        v.set_real(Vr::mass_kg, self.mass_kg);
-        Ok(())
-    }
-    fn do_step(&mut self, v: &Values, _: f64, h: f64) -> Result<(), ModelError> {
-        let a_m_s2 = v.real(Vr::force_n) / self.mass_kg - G0_M_S2;
-        self.altitude_m += self.speed_m_s * h + 0.5 * a_m_s2 * h * h;
-        self.speed_m_s += a_m_s2 * h;
-        self.mass_kg = (self.mass_kg - v.real(Vr::propellant_flow_kg_s) * h).max(1e-3);
+    fn step(s: &mut PointMass, v: &Values, _: f64, h: f64) -> Result<(), ModelError> {
+        let a_m_s2 = v.real(Vr::force_n) / s.mass_kg - G0_M_S2;
+        s.altitude_m += s.speed_m_s * h + 0.5 * a_m_s2 * h * h;
+        s.speed_m_s += a_m_s2 * h;
+        s.mass_kg = (s.mass_kg - v.real(Vr::propellant_flow_kg_s) * h).max(1e-3);
         Ok(())
     }
 }
 
-arcc::export_fmi2!(PointMass);
+arcc::export_fmi2!(Adapter<Mapping>);

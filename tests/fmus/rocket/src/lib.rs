@@ -1,7 +1,7 @@
 //! Test FMU `mt_rocket`: a constant-thrust rocket engine. Thrust and propellant flow follow
 //! the throttle directly; the propellant burns down to zero, then `burnout` becomes true.
 
-use arcc::fmi2::{Model, ModelError, Values, Variable};
+use arcc::fmi2::{Adapter, CoreModel, ModelError, Values, Variable};
 use serde::{Deserialize, Serialize};
 
 arcc::fmi2_variables! {
@@ -15,13 +15,20 @@ arcc::fmi2_variables! {
     burnout: Boolean, Output, Discrete, "", start None, "True once the propellant is gone", deps [];
 }
 
-/// The rocket engine.
-#[derive(Clone, Serialize, Deserialize)]
-pub struct Rocket {
+/// The engine's parameters.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Engine {
+    thrust_max_n: f64,
+    flow_max_kg_s: f64,
     propellant_kg: f64,
 }
 
-impl Model for Rocket {
+/// The mapping: the core is the engine with the propellant left (`propellant_kg`).
+pub struct Mapping;
+
+impl CoreModel for Mapping {
+    type Params = Engine;
+    type Core = Engine;
     const MODEL_IDENTIFIER: &'static str = "mt_rocket";
     const GUID: &'static str = "{6d1c1f0e-0000-4000-8000-00000000a003}";
     const DESCRIPTION: &'static str = "Test constant-thrust rocket engine";
@@ -29,32 +36,33 @@ impl Model for Rocket {
     fn variables() -> &'static [Variable] {
         VARIABLES
     }
-    fn new() -> Self {
-        Rocket { propellant_kg: 0.0 }
+    fn params(v: &Values) -> Engine {
+        arcc::read_fields! { v, Vr, Engine {
+            thrust_max_n, flow_max_kg_s, propellant_kg,
+        } }
     }
-    fn initialize(&mut self, v: &Values, _: f64) -> Result<(), ModelError> {
-        self.propellant_kg = v.real(Vr::propellant_kg);
-        Ok(())
+    fn build(p: &Engine, _: &Values, _: f64) -> Result<Engine, ModelError> {
+        Ok(p.clone())
     }
-    fn update_outputs(&mut self, v: &mut Values) -> Result<(), ModelError> {
-        let on = if self.propellant_kg > 0.0 {
+    fn outputs(e: &mut Engine, v: &mut Values) -> Result<(), ModelError> {
+        let on = if e.propellant_kg > 0.0 {
             v.real(Vr::throttle)
         } else {
             0.0
         };
-        v.set_real(Vr::thrust_n, on * v.real(Vr::thrust_max_n));
-        v.set_real(Vr::propellant_flow_kg_s, on * v.real(Vr::flow_max_kg_s));
-        v.set_real(Vr::propellant_remaining_kg, self.propellant_kg);
-        v.set_boolean(Vr::burnout, self.propellant_kg <= 0.0);
+        v.set_real(Vr::thrust_n, on * e.thrust_max_n);
+        v.set_real(Vr::propellant_flow_kg_s, on * e.flow_max_kg_s);
+        v.set_real(Vr::propellant_remaining_kg, e.propellant_kg);
+        v.set_boolean(Vr::burnout, e.propellant_kg <= 0.0);
         Ok(())
     }
-    fn do_step(&mut self, v: &Values, _: f64, h: f64) -> Result<(), ModelError> {
-        if self.propellant_kg > 0.0 {
-            let burnt_kg = v.real(Vr::throttle) * v.real(Vr::flow_max_kg_s) * h;
-            self.propellant_kg = (self.propellant_kg - burnt_kg).max(0.0);
+    fn step(e: &mut Engine, v: &Values, _: f64, h: f64) -> Result<(), ModelError> {
+        if e.propellant_kg > 0.0 {
+            let burnt_kg = v.real(Vr::throttle) * e.flow_max_kg_s * h;
+            e.propellant_kg = (e.propellant_kg - burnt_kg).max(0.0);
         }
         Ok(())
     }
 }
 
-arcc::export_fmi2!(Rocket);
+arcc::export_fmi2!(Adapter<Mapping>);
