@@ -120,6 +120,7 @@ impl<M: Model> Instance<M> {
         }
     }
 
+    #[inline(always)]
     fn refresh(&mut self) -> Result<(), Failure> {
         let c = &mut self.core;
         if self.state == State::InitializationMode {
@@ -130,40 +131,29 @@ impl<M: Model> Instance<M> {
         let r = c.model.update_outputs(&mut c.values);
         Self::forward_log(&mut c.model, &self.logger);
         r.map_err(Self::model_failure)?;
-        // Every Real output must be finite. Inputs and parameters were checked when set, and
-        // integers and booleans are finite by construction, so one pass over all values
-        // (a branch-free reduction) finds any output that is not.
-        if c.values
-            .as_slice()
-            .iter()
-            .fold(false, |bad, x| bad | !x.is_finite())
-        {
-            return Err(Self::non_finite_output(&c.values));
-        }
         self.outputs_dirty = false;
         Ok(())
     }
 
-    /// Which output is not finite (after the fast check found one).
+    /// Refuses the first value that is not finite. Inputs and parameters were checked when
+    /// set, and integers and booleans are finite by construction, so it is an output.
+    fn check_all_finite(&self) -> Result<(), Failure> {
+        let values = self.core.values.as_slice();
+        match values.iter().position(|x| !x.is_finite()) {
+            Some(i) => Err(Self::non_finite_output(i, values[i])),
+            None => Ok(()),
+        }
+    }
+
+    /// The refusal of a value that is not finite, naming its variable.
     #[cold]
     #[inline(never)]
-    fn non_finite_output(values: &Values) -> Failure {
-        let table = M::variables();
-        let found = values
-            .as_slice()
-            .iter()
-            .zip(table)
-            .find(|(x, _)| !x.is_finite());
-        match found {
-            Some((x, v)) => err(format!(
-                "{} computed `{}` = {x}, not a finite number ({:?} {:?})",
-                M::MODEL_IDENTIFIER,
-                v.name,
-                v.causality,
-                v.var_type
-            )),
-            None => err("an output is not finite"),
-        }
+    fn non_finite_output(i: usize, x: f64) -> Failure {
+        let name = M::variables().get(i).map_or("?", |v| v.name);
+        err(format!(
+            "{} computed `{name}` = {x}, not a finite number: refused at the FMU boundary",
+            M::MODEL_IDENTIFIER
+        ))
     }
 
     /// Sends the model's pending messages to the host.
@@ -190,6 +180,7 @@ impl<M: Model> Instance<M> {
     /// fmi2ExitInitializationMode.
     pub fn exit_initialization(&mut self) -> Result<(), Failure> {
         self.refresh()?;
+        self.check_all_finite()?;
         self.state = State::StepComplete;
         Ok(())
     }
@@ -263,7 +254,13 @@ impl<M: Model> Instance<M> {
         }
         for (k, &vr) in vrs.iter().enumerate() {
             let i = self.lookup(vr, ty)?;
-            out(k, self.core.values.real(i));
+            let x = self.core.values.real(i);
+            // A non-finite output never leaves the FMU: every value a host reads is checked
+            // here (one comparison each), and all of them once at the end of initialization.
+            if !x.is_finite() {
+                return Err(Self::non_finite_output(i, x));
+            }
+            out(k, x);
         }
         Ok(())
     }
