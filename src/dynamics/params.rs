@@ -117,104 +117,75 @@ impl crate::validation::ErrorClass for DynamicsError {
     }
 }
 
-use crate::validation::require as check;
-
 impl VehicleParams {
     /// Checks every parameter, naming the first one that is wrong.
     pub fn validate(&self) -> Result<(), DynamicsError> {
         use std::f64::consts::{FRAC_PI_2, PI};
         let p = self;
-        check(
-            "launch_latitude_rad",
+        crate::rule!(
             p.launch_latitude_rad,
             p.launch_latitude_rad.abs() <= FRAC_PI_2,
-            "must be within ±π/2",
-        )?;
-        check(
-            "launch_longitude_rad",
+            "must be within ±π/2"
+        );
+        crate::rule!(
             p.launch_longitude_rad,
             p.launch_longitude_rad.abs() <= 2.0 * PI,
-            "must be within ±2π",
-        )?;
-        check(
-            "launch_altitude_m",
+            "must be within ±2π"
+        );
+        crate::rule!(
             p.launch_altitude_m,
             (-500.0..=10_000.0).contains(&p.launch_altitude_m),
-            "must be within -500..10000 m",
-        )?;
-        check(
-            "runway_heading_rad",
-            p.runway_heading_rad,
-            true,
-            "must be finite",
-        )?;
-        check(
-            "dry_mass_kg",
-            p.dry_mass_kg,
-            p.dry_mass_kg > 0.0,
-            "must be positive",
-        )?;
-        check(
-            "propellant_mass_kg",
+            "must be within -500..10000 m"
+        );
+        crate::rule!(p.runway_heading_rad, true, "must be finite");
+        crate::rule!(p.dry_mass_kg, p.dry_mass_kg > 0.0, "must be positive");
+        crate::rule!(
             p.propellant_mass_kg,
             p.propellant_mass_kg >= 0.0,
-            "must not be negative",
-        )?;
-        check(
-            "pitch_inertia_kg_m2",
+            "must not be negative"
+        );
+        crate::rule!(
             p.pitch_inertia_kg_m2,
             p.pitch_inertia_kg_m2 > 0.0,
-            "must be positive",
-        )?;
-        check(
-            "runway_friction",
+            "must be positive"
+        );
+        crate::rule!(
             p.runway_friction,
             (0.0..=1.0).contains(&p.runway_friction),
-            "must be within 0..1",
-        )?;
-        check(
-            "max_ground_pitch_rad",
+            "must be within 0..1"
+        );
+        crate::rule!(
             p.max_ground_pitch_rad,
             (0.0..FRAC_PI_2).contains(&p.max_ground_pitch_rad),
-            "must be within 0..π/2",
-        )?;
-        check(
-            "max_integration_step_s",
+            "must be within 0..π/2"
+        );
+        crate::rule!(
             p.max_integration_step_s,
             p.max_integration_step_s > 0.0 && p.max_integration_step_s <= 10.0,
-            "must be within (0, 10] s",
-        )?;
+            "must be within (0, 10] s"
+        );
         if p.start_in_flight {
-            check(
-                "initial_altitude_m",
+            crate::rule!(
                 p.initial_altitude_m,
                 p.initial_altitude_m >= p.launch_altitude_m,
-                "must not be below the runway",
-            )?;
-            check(
-                "initial_speed_m_s",
+                "must not be below the runway"
+            );
+            crate::rule!(
                 p.initial_speed_m_s,
                 p.initial_speed_m_s > 0.0,
-                "must be positive for an in-flight start",
-            )?;
-            check(
-                "initial_flight_path_angle_rad",
+                "must be positive for an in-flight start"
+            );
+            crate::rule!(
                 p.initial_flight_path_angle_rad,
                 p.initial_flight_path_angle_rad.abs() <= FRAC_PI_2,
-                "must be within ±π/2",
-            )?;
-            check(
-                "initial_heading_rad",
-                p.initial_heading_rad,
-                true,
-                "must be finite",
-            )?;
-            check(
-                "initial_pitch_rad",
+                "must be within ±π/2"
+            );
+            crate::rule!(p.initial_heading_rad, true, "must be finite");
+            crate::rule!(
                 p.initial_pitch_rad,
                 p.initial_pitch_rad.abs() <= PI,
-                "must be within ±π",
-            )?;
+                "must be within ±π"
+            );
         }
         Ok(())
     }

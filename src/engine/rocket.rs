@@ -132,38 +132,29 @@ impl RocketEngine {
     /// Checks the parameters and tabulates the performance (about 20 equilibrium expansions).
     pub fn new(params: RocketEngineParams) -> Result<Self, RocketEngineError> {
         let p = &params;
-        invalid(
-            "strut_count",
-            f64::from(p.strut_count),
-            p.strut_count >= 1,
-            "must be at least 1",
-        )?;
-        invalid(
-            "rocket_throat_area_m2",
+        crate::rule!(p.strut_count, p.strut_count >= 1, "must be at least 1");
+        crate::rule!(
             p.rocket_throat_area_m2,
             p.rocket_throat_area_m2 > 0.0,
-            "must be positive",
-        )?;
-        invalid(
-            "chamber_pressure_max_pa",
+            "must be positive"
+        );
+        crate::rule!(
             p.chamber_pressure_max_pa,
             p.chamber_pressure_max_pa > 1e5,
-            "must exceed 1 bar",
-        )?;
-        invalid(
-            "chamber_pressure_min_pa",
+            "must exceed 1 bar"
+        );
+        crate::rule!(
             p.chamber_pressure_min_pa,
             p.chamber_pressure_min_pa > 0.0
                 && p.chamber_pressure_min_pa <= p.chamber_pressure_max_pa,
-            "must be positive and at most chamber_pressure_max_pa",
-        )?;
-        invalid(
-            "rocket_expansion_ratio",
+            "must be positive and at most chamber_pressure_max_pa"
+        );
+        crate::rule!(
             p.rocket_expansion_ratio,
             p.rocket_expansion_ratio > 1.0,
-            "must exceed 1",
-        )?;
-        invalid("thrust_offset_m", p.thrust_offset_m, true, "must be finite")?;
+            "must exceed 1"
+        );
+        crate::rule!(p.thrust_offset_m, true, "must be finite");
         let n = ((OF_MAX - OF_MIN) / OF_STEP).round() as usize + 1;
         let mut table = Vec::with_capacity(n);
         for i in 0..n {
