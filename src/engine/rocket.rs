@@ -39,16 +39,21 @@ pub struct RocketEngineParams {
     pub thrust_offset_m: f64,
 }
 
+impl RocketEngineParams {
+    /// The defaults, each with its reason on its field. The FMU's start values are these.
+    pub const DEFAULT: Self = Self {
+        strut_count: 8,
+        rocket_throat_area_m2: 0.035,
+        chamber_pressure_max_pa: 100.0e5,
+        chamber_pressure_min_pa: 10.0e5,
+        rocket_expansion_ratio: 20.0,
+        thrust_offset_m: 0.0,
+    };
+}
+
 impl Default for RocketEngineParams {
     fn default() -> Self {
-        Self {
-            strut_count: 8,
-            rocket_throat_area_m2: 0.035,
-            chamber_pressure_max_pa: 100.0e5,
-            chamber_pressure_min_pa: 10.0e5,
-            rocket_expansion_ratio: 20.0,
-            thrust_offset_m: 0.0,
-        }
+        Self::DEFAULT
     }
 }
 
@@ -66,6 +71,16 @@ pub enum RocketEngineError {
         /// The cause.
         source: ThermoError,
     },
+}
+
+impl crate::validation::ErrorClass for RocketEngineError {
+    /// Bad parameters or inputs: no; a thermochemistry failure: as [`ThermoError`] says.
+    fn may_succeed_with_smaller_step(&self) -> bool {
+        match self {
+            RocketEngineError::Invalid(_) => false,
+            RocketEngineError::Thermo { source, .. } => source.may_succeed_with_smaller_step(),
+        }
+    }
 }
 
 /// One row of the performance table.
@@ -116,38 +131,29 @@ impl RocketEngine {
     /// Checks the parameters and tabulates the performance (about 20 equilibrium expansions).
     pub fn new(params: RocketEngineParams) -> Result<Self, RocketEngineError> {
         let p = &params;
-        invalid(
-            "strut_count",
-            f64::from(p.strut_count),
-            p.strut_count >= 1,
-            "must be at least 1",
-        )?;
-        invalid(
-            "rocket_throat_area_m2",
+        crate::rule!(p.strut_count, p.strut_count >= 1, "must be at least 1");
+        crate::rule!(
             p.rocket_throat_area_m2,
             p.rocket_throat_area_m2 > 0.0,
-            "must be positive",
-        )?;
-        invalid(
-            "chamber_pressure_max_pa",
+            "must be positive"
+        );
+        crate::rule!(
             p.chamber_pressure_max_pa,
             p.chamber_pressure_max_pa > 1e5,
-            "must exceed 1 bar",
-        )?;
-        invalid(
-            "chamber_pressure_min_pa",
+            "must exceed 1 bar"
+        );
+        crate::rule!(
             p.chamber_pressure_min_pa,
             p.chamber_pressure_min_pa > 0.0
                 && p.chamber_pressure_min_pa <= p.chamber_pressure_max_pa,
-            "must be positive and at most chamber_pressure_max_pa",
-        )?;
-        invalid(
-            "rocket_expansion_ratio",
+            "must be positive and at most chamber_pressure_max_pa"
+        );
+        crate::rule!(
             p.rocket_expansion_ratio,
             p.rocket_expansion_ratio > 1.0,
-            "must exceed 1",
-        )?;
-        invalid("thrust_offset_m", p.thrust_offset_m, true, "must be finite")?;
+            "must exceed 1"
+        );
+        crate::rule!(p.thrust_offset_m, true, "must be finite");
         let n = ((OF_MAX - OF_MIN) / OF_STEP).round() as usize + 1;
         let mut table = Vec::with_capacity(n);
         for i in 0..n {

@@ -2,7 +2,7 @@
 
 use super::ffi::*;
 use super::logger::{Logger, LOG_CATEGORIES};
-use super::model::{Model, ModelError};
+use super::model::{LogLevel, LogMessage, Model, ModelError};
 use super::state_machine::{Call, State};
 use super::variables::{SetPhase, Values, VarType, Variable};
 use serde::{Deserialize, Serialize};
@@ -120,23 +120,67 @@ impl<M: Model> Instance<M> {
         }
     }
 
+    #[inline(always)]
     fn refresh(&mut self) -> Result<(), Failure> {
         let c = &mut self.core;
         if self.state == State::InitializationMode {
-            c.model
-                .initialize(&c.values, c.start_time_s)
-                .map_err(Self::model_failure)?;
+            let r = c.model.initialize(&c.values, c.start_time_s);
+            Self::forward_log(&mut c.model, &self.logger);
+            r.map_err(Self::model_failure)?;
         }
-        c.model
-            .update_outputs(&mut c.values)
-            .map_err(Self::model_failure)?;
+        let r = c.model.update_outputs(&mut c.values);
+        Self::forward_log(&mut c.model, &self.logger);
+        r.map_err(Self::model_failure)?;
         self.outputs_dirty = false;
         Ok(())
+    }
+
+    /// Refuses the first value that is not finite. Inputs and parameters were checked when
+    /// set, and integers and booleans are finite by construction, so it is an output.
+    fn check_all_finite(&self) -> Result<(), Failure> {
+        let values = self.core.values.as_slice();
+        match values.iter().position(|x| !x.is_finite()) {
+            Some(i) => Err(Self::non_finite_output(i, values[i])),
+            None => Ok(()),
+        }
+    }
+
+    /// The refusal of a value that is not finite, naming its variable.
+    #[cold]
+    #[inline(never)]
+    fn non_finite_output(i: usize, x: f64) -> Failure {
+        let name = M::variables().get(i).map_or("?", |v| v.name);
+        err(format!(
+            "{} computed `{name}` = {x}, not a finite number: refused at the FMU boundary",
+            M::MODEL_IDENTIFIER
+        ))
+    }
+
+    /// Sends the model's pending messages to the host.
+    #[inline(always)]
+    fn forward_log(model: &mut M, logger: &Logger) {
+        let messages = model.take_log();
+        if !messages.is_empty() {
+            Self::send_log(logger, messages);
+        }
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn send_log(logger: &Logger, messages: Vec<LogMessage>) {
+        for m in messages {
+            let status = match m.level {
+                LogLevel::Event => fmi2OK,
+                LogLevel::Warning => fmi2Warning,
+            };
+            logger.log(status, &m.text);
+        }
     }
 
     /// fmi2ExitInitializationMode.
     pub fn exit_initialization(&mut self) -> Result<(), Failure> {
         self.refresh()?;
+        self.check_all_finite()?;
         self.state = State::StepComplete;
         Ok(())
     }
@@ -210,7 +254,13 @@ impl<M: Model> Instance<M> {
         }
         for (k, &vr) in vrs.iter().enumerate() {
             let i = self.lookup(vr, ty)?;
-            out(k, self.core.values.real(i));
+            let x = self.core.values.real(i);
+            // A non-finite output never leaves the FMU: every value a host reads is checked
+            // here (one comparison each), and all of them once at the end of initialization.
+            if !x.is_finite() {
+                return Err(Self::non_finite_output(i, x));
+            }
+            out(k, x);
         }
         Ok(())
     }
@@ -280,7 +330,9 @@ impl<M: Model> Instance<M> {
         if (t - c.time_s).abs() > tol {
             Self::time_jump(&self.logger, t, c.time_s);
         }
-        match c.model.do_step(&c.values, t, h) {
+        let r = c.model.do_step(&c.values, t, h);
+        Self::forward_log(&mut c.model, &self.logger);
+        match r {
             Ok(()) => {
                 // t + h from the master's own communication point: never accumulated here.
                 c.time_s = t + h;
