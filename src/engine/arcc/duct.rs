@@ -141,23 +141,37 @@ pub fn solve(
         ..air_2
     };
     let sonic = air_rest.sonic()?;
+    // A pressure a stream cannot reach isentropically (above its stagnation pressure, or so low
+    // that its temperature leaves the species data) needs an unbounded area.
     let fill = |p3: f64| -> f64 {
-        let (Ok(a), Ok(b)) = (prim.isentropic_to(p3), air_rest.isentropic_to(p3)) else {
-            return f64::NAN;
-        };
-        (a.area_m2() + b.area_m2()) / area - 1.0
+        let stream_area = |f: Result<Flow, ArccError>| f.map_or(f64::INFINITY, |f| f.area_m2());
+        let a = stream_area(prim.isentropic_to(p3)) + stream_area(air_rest.isentropic_to(p3));
+        (a / area - 1.0).min(1e3)
     };
-    let at_sonic = fill(sonic.p_pa);
+    // The sonic air is the narrowest it can be. On the supersonic branch a plume that cannot
+    // reach that pressure (its stagnation pressure is lower) fills the duct only at lower
+    // pressures: step down from p* until the two fit.
+    let mut top = sonic.p_pa;
+    let mut at_sonic = fill(top);
+    if branch == Branch::Supersonic {
+        for _ in 0..40 {
+            if at_sonic < 0.0 {
+                break;
+            }
+            top *= 0.7;
+            at_sonic = fill(top);
+        }
+    }
     if at_sonic.is_nan() || at_sonic >= 0.0 {
         return Err(ArccError::Choked {
             station: "ejector (Fabri limit)",
             sonic_area_m2: sonic.area_m2(),
-            area_m2: area - prim.isentropic_to(sonic.p_pa)?.area_m2(),
+            area_m2: area - prim.isentropic_to(sonic.p_pa).map_or(0.0, |f| f.area_m2()),
         });
     }
     let (lo, hi) = match branch {
         Branch::Subsonic => (sonic.p_pa, p0_2 * (1.0 - 1e-12)),
-        Branch::Supersonic => (sonic.p_pa * 1e-6, sonic.p_pa),
+        Branch::Supersonic => (top * 1e-6, top),
     };
     let p3 = crate::numerics::brent(fill, lo, hi, 1e-12 * p0_2, 200)
         .map_err(|_| ArccError::NotConverged {

@@ -383,3 +383,17 @@ fn check_inputs(x: &ArccInputs) -> Result<(), crate::validation::InvalidValue> {
         "must be within 0..4",
     )
 }
+
+impl crate::validation::ErrorClass for ArccError {
+    /// Bad parameters or inputs and states no phase can reach: no; a solver that did not
+    /// converge: yes (the next inputs may lie closer to the last solution).
+    fn may_succeed_with_smaller_step(&self) -> bool {
+        match self {
+            ArccError::Invalid(_) | ArccError::Unreachable { .. } => false,
+            ArccError::Thermo { source, .. } => source.may_succeed_with_smaller_step(),
+            ArccError::Gasdyn(e) => e.may_retry(),
+            ArccError::Root(_) | ArccError::NotConverged { .. } => true,
+            ArccError::Choked { .. } | ArccError::ThermalChoke { .. } => false,
+        }
+    }
+}

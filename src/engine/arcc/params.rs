@@ -10,6 +10,10 @@
 use crate::validation::{require, InvalidValue};
 use serde::{Deserialize, Serialize};
 
+/// Largest A_e/A* the rockets' table is built for: at 400 the shifting-equilibrium exhaust of
+/// O/F 3–8 at 10 bar stays above the species data's 200 K.
+pub const MAX_TOTAL_AREA_RATIO: f64 = 400.0;
+
 /// The engine's geometry and limits.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct ArccParams {

@@ -1,0 +1,86 @@
+"""The arcc_engine FMU simulated standalone in fmpy: it gives what the core gives (through the
+`arcc engine` calculator, the same core without FMI), drops in for rocket_engine by name, and
+refuses an input outside its range with a message."""
+import json
+
+import fmpy
+import numpy as np
+import pytest
+
+from conftest import fmu_path
+from master_support import run_arcc
+
+
+def core(mach, altitude_m, throttle=1.0, of=6.0):
+    p = run_arcc("engine", "--mach", mach, "--altitude-m", altitude_m, "--throttle", throttle,
+                 "--of", of, "--json")
+    return json.loads(p.stdout)
+
+
+@pytest.mark.parametrize("mach,altitude_m", [(0.0, 0.0), (3.0, 17700.0), (6.0, 27000.0)])
+def test_fmu_matches_the_core(mach, altitude_m):
+    c = core(mach, altitude_m)
+    inputs = np.array([(0.0, mach, c["inputs"]["ambient_pressure_pa"],
+                        c["inputs"]["ambient_temperature_k"], 1.0)],
+                      dtype=[("time", float), ("mach", float), ("ambient_pressure_pa", float),
+                             ("ambient_temperature_k", float), ("throttle", float)])
+    r = fmpy.simulate_fmu(str(fmu_path("arcc_engine")), stop_time=0.2, step_size=0.1, input=inputs,
+                          output=["thrust_axial_n", "air_flow_kg_s", "specific_impulse_s",
+                                  "operating_phase", "station_5_pressure_pa"])
+    phases = {"Ejector": 0, "Ram": 1, "Scram": 2, "Rocket": 3}
+    assert (r["operating_phase"] == phases[c["operating_phase"]]).all()
+    # 1e-9: the same code; the FMU evaluates several times during initialization, so its
+    # equilibrium warm start differs from the calculator's cold one (the Newton tolerance of
+    # thermo is 1e-10 relative).
+    for name in ["thrust_axial_n", "air_flow_kg_s", "specific_impulse_s"]:
+        np.testing.assert_allclose(r[name][-1], c[name], rtol=1e-9, err_msg=name)
+
+
+def test_empty_tanks_give_nothing():
+    r = fmpy.simulate_fmu(str(fmu_path("arcc_engine")), stop_time=0.2, step_size=0.1,
+                          start_values={"throttle": 1.0, "propellant_exhausted": True},
+                          output=["thrust_axial_n", "propellant_flow_kg_s"])
+    assert (r["thrust_axial_n"] == 0.0).all() and (r["propellant_flow_kg_s"] == 0.0).all()
+
+
+def test_every_rocket_engine_variable_exists_with_the_same_causality():
+    ours = {v.name: v for v in fmpy.read_model_description(str(fmu_path("arcc_engine"))).modelVariables}
+    for v in fmpy.read_model_description(str(fmu_path("rocket_engine"))).modelVariables:
+        if v.causality == "parameter":
+            continue
+        assert v.name in ours, v.name
+        assert (ours[v.name].causality, ours[v.name].type, ours[v.name].unit) == (v.causality, v.type, v.unit), v.name
+
+
+def test_an_input_out_of_range_is_refused_with_its_name():
+    messages = []
+
+    def logger(_env, _name, _status, _category, message):
+        messages.append(message.decode() if isinstance(message, bytes) else str(message))
+
+    with pytest.raises(Exception):
+        fmpy.simulate_fmu(str(fmu_path("arcc_engine")), stop_time=0.2, step_size=0.1,
+                          start_values={"mixture_ratio": 9.5}, logger=logger)
+    assert any("mixture_ratio" in m for m in messages), messages
+
+
+def test_drops_into_the_ascent_system_by_its_source_alone(tmp_path):
+    """The ascent's system with `source=` changed from rocket_engine to arcc_engine passes
+    `arcc check` (types, causality, units) and flies its first 20 s from the runway."""
+    from conftest import ROOT
+    src = ROOT / "examples" / "master_ascent"
+    ssd = (src / "SystemStructure.ssd").read_text()
+    assert "rocket_engine.fmu" in ssd
+    fmu_dir = (ROOT / "target" / "fmu").as_posix()
+    ssd = ssd.replace("../../target/fmu", fmu_dir).replace("rocket_engine.fmu", "arcc_engine.fmu")
+    (tmp_path / "SystemStructure.ssd").write_text(ssd)
+    (tmp_path / "ascent.ssv").write_text((src / "ascent.ssv").read_text())
+    run_arcc("check", tmp_path / "SystemStructure.ssd")
+    out = tmp_path / "r.csv"
+    run_arcc("run", tmp_path / "SystemStructure.ssd", "--stop-time", "20", "--out", out,
+             "--output-interval", "1")
+    from fmpy.util import read_csv
+    r = read_csv(out)
+    assert r["engine.thrust_axial_n"][-1] > 1e6
+    assert r["engine.air_flow_kg_s"][-1] > 0.0  # the ejector breathes on the runway
+    assert r["vehicle_dynamics.speed_m_s"][-1] > r["vehicle_dynamics.speed_m_s"][0]
