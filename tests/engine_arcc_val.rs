@@ -118,7 +118,8 @@ fn val_sea_level_static_ejector_augments_thrust() {
 }
 
 /// Random states of the envelope (M 0–25, 0–150 km, throttle 0–1, α −10…+20°, O/F 3–8): every
-/// output finite, or a named error. Counts of each phase are printed.
+/// output finite, or a named error. Counts of each phase are printed (10 000 states, about 12 s:
+/// ejector 294, ram 141, scram 1225, rocket 8340, named errors 0).
 #[test]
 fn prop_envelope_gives_finite_outputs_or_a_named_error() {
     let engine = ArccEngine::new(ArccParams::DEFAULT).unwrap();
@@ -130,7 +131,7 @@ fn prop_envelope_gives_finite_outputs_or_a_named_error() {
         (seed >> 11) as f64 / (1u64 << 53) as f64
     };
     let mut counts = [0usize; 5];
-    for _ in 0..60 {
+    for _ in 0..10_000 {
         let h = 150_000.0 * rnd();
         let atm = arcc::atmosphere::ussa1976(h).unwrap();
         let x = ArccInputs {
@@ -154,6 +155,9 @@ fn prop_envelope_gives_finite_outputs_or_a_named_error() {
             }
             Err(e) => {
                 assert!(!e.to_string().is_empty());
+                if counts[4] < 3 {
+                    eprintln!("named error at {x:?}: {e}");
+                }
                 counts[4] += 1;
             }
         }
@@ -162,4 +166,109 @@ fn prop_envelope_gives_finite_outputs_or_a_named_error() {
         "ejector {}, ram {}, scram {}, rocket {}, errors {}",
         counts[0], counts[1], counts[2], counts[3], counts[4]
     );
+}
+
+/// Mass, momentum, energy and elements through the duct (stations 2 → 5), from the duct's
+/// own station states, at an ejector, a ram and a scram point. Tolerances: mass 1e-12 relative
+/// (sums of the same doubles); momentum 1e-9, the mixer's and burner's root-finds on V (1e-12
+/// and 1e-13 of their brackets) and the temperature Newton (1e-12) over two segments; energy
+/// and elements 1e-9, the equilibrium solver's convergence on the burner exit's enthalpy and
+/// element budget (thermo's Newton stops at 1e-10 relative, docs/thermo.md).
+#[test]
+fn prop_duct_conserves_mass_momentum_energy_and_elements() {
+    use arcc::engine::arcc::{duct, gas, primary};
+    use arcc::thermo::ElementBudget;
+    let p = ArccParams::DEFAULT;
+    let table = primary::Primary::new(
+        p.chamber_pressure_min_pa,
+        p.chamber_pressure_max_pa,
+        p.rocket_expansion_ratio,
+        p.nozzle_exit_area_m2() / p.throat_area_m2(),
+    )
+    .unwrap();
+    let prim = table.at(80e5, 6.0, p.throat_area_m2());
+    let mut h2 = [0.0; arcc::thermo::data::N_SPECIES];
+    h2[arcc::thermo::species::species_index("H2").unwrap()] = 1.0 / 2.015_88e-3;
+    let hydrogen = gas::Gas::new(h2);
+    // (Mach, altitude, branch, air flow, p0 of the air as a share of the available)
+    let cases = [
+        (0.0, 0.0, gas::Branch::Subsonic, 800.0, 1.0),
+        (3.0, 17_700.0, gas::Branch::Subsonic, 0.0, 0.95),
+        (8.0, 30_500.0, gas::Branch::Supersonic, 0.0, 1.0),
+    ];
+    for (mach, h, branch, air_kg_s, p0_share) in cases {
+        let atm = arcc::atmosphere::ussa1976(h).unwrap();
+        let fs = inlet::FreeStream {
+            mach,
+            p_pa: atm.pressure_pa,
+            t_k: atm.temperature_k,
+            alpha_rad: 0.0,
+        };
+        let inl = inlet::inlet(&p, &fs, inlet::air()).unwrap();
+        let (air_at_1, air, p0) = match inl.started {
+            Some(s) => (s.flow, s.flow.mass_flow_kg_s, s.p0_pa * p0_share),
+            None => (inl.free, air_kg_s, inl.p0_unstarted_pa),
+        };
+        let d = duct::DuctInputs {
+            params: &p,
+            primary: &prim,
+            air_at_1,
+            air_t0_k: inl.t0_k,
+            duct_equivalence_ratio: 1.0,
+            hydrogen,
+        };
+        let s = duct::solve(&d, air, p0, branch, 1.0, &mut None).unwrap();
+        let a = p.duct_area_m2();
+        let injected = s.duct_fuel_kg_s + s.coolant_kg_s;
+        let rel = |x: f64, y: f64| (x / y - 1.0).abs();
+        // Mass.
+        let m4 = s.primary_3.mass_flow_kg_s + s.air_3.mass_flow_kg_s;
+        assert!(
+            rel(s.mixed_4.mass_flow_kg_s, m4) < 1e-12,
+            "M {mach}: mass 3 → 4"
+        );
+        assert!(
+            rel(s.burned_5.mass_flow_kg_s, m4 + injected) < 1e-12,
+            "M {mach}: mass 4 → 5"
+        );
+        // Momentum: I3 − wall friction = I5 (the injected hydrogen brings no axial momentum).
+        let i3 = s.air_3.p_pa * a
+            + s.primary_3.mass_flow_kg_s * s.primary_3.v_m_s
+            + s.air_3.mass_flow_kg_s * s.air_3.v_m_s;
+        let i5 = s.burned_5.impulse_n(a);
+        assert!(
+            rel(i5 + s.friction_n, i3) < 1e-9,
+            "M {mach}: momentum {} vs {}",
+            i5 + s.friction_n,
+            i3
+        );
+        // Energy: the total enthalpy flux, the hydrogen at 300 K.
+        let h_h2 = hydrogen.at(300.0, 1e5).enthalpy_j_kg;
+        let e_in = s.primary_3.mass_flow_kg_s * s.primary_3.total_enthalpy_j_kg()
+            + s.air_3.mass_flow_kg_s * s.air_3.total_enthalpy_j_kg()
+            + injected * h_h2;
+        let e_out = s.burned_5.mass_flow_kg_s * s.burned_5.total_enthalpy_j_kg();
+        assert!(
+            (e_out - e_in).abs() < 1e-9 * e_in.abs().max(m4 * 1e6),
+            "M {mach}: energy {e_out} vs {e_in}"
+        );
+        // Elements: H, O, N, Ar.
+        let budget = |g: &gas::Gas| ElementBudget::from_moles_per_kg(&g.moles_per_kg).mol_per_kg;
+        let (bp, ba, bh, b5) = (
+            budget(&s.primary_3.gas),
+            budget(&s.air_3.gas),
+            budget(&hydrogen),
+            budget(&s.burned_5.gas),
+        );
+        for k in 0..4 {
+            let inflow = bp[k] * s.primary_3.mass_flow_kg_s
+                + ba[k] * s.air_3.mass_flow_kg_s
+                + bh[k] * injected;
+            let outflow = b5[k] * s.burned_5.mass_flow_kg_s;
+            assert!(
+                (outflow - inflow).abs() <= 1e-9 * inflow.max(1e-3),
+                "M {mach}: element {k}: {outflow} vs {inflow}"
+            );
+        }
+    }
 }

@@ -114,3 +114,20 @@ pub fn ussa1976_number_densities(altitude_m: f64) -> Result<[f64; N_SPECIES], At
     }
     Ok(upper::upper_number_densities(altitude_m))
 }
+
+/// The geometric altitude (m) at which the flight dynamic pressure q∞ = ½ γ p∞ M² (eq. 2.3.3,
+/// γ = 1.4) equals `q_pa` at Mach `mach`, on the USSA 1976 between −4 km and 150 km; `None`
+/// when that q needs a pressure outside it (too slow for that q even at −4 km, or a q too low).
+pub fn altitude_for_dynamic_pressure(mach: f64, q_pa: f64) -> Option<f64> {
+    if !(mach > 0.0 && q_pa > 0.0 && mach.is_finite() && q_pa.is_finite()) {
+        return None;
+    }
+    let ln_q = |h: f64| {
+        ussa1976(h)
+            .map(|s| (0.5 * crate::constants::GAMMA_AIR * s.pressure_pa * mach * mach / q_pa).ln())
+            .unwrap_or(f64::NAN)
+    };
+    crate::numerics::brent(ln_q, -4000.0, 150_000.0, 1e-6, 200)
+        .ok()
+        .map(|r| r.x)
+}

@@ -42,27 +42,19 @@ struct Output {
     outputs: ArccOutputs,
 }
 
-/// The altitude (m) at which ½ γ p(h) M² = q on the USSA 1976.
-pub fn altitude_for_q(mach: f64, q_pa: f64) -> anyhow::Result<f64> {
-    anyhow::ensure!(
-        mach > 0.0 && q_pa > 0.0,
-        "--q-pa needs a positive Mach and q"
-    );
-    let q_at = |h: f64| {
-        crate::atmosphere::ussa1976(h)
-            .map(|s| 0.5 * 1.4 * s.pressure_pa * mach * mach)
-            .unwrap_or(0.0)
-    };
-    let root = crate::numerics::brent(|h| (q_at(h) / q_pa).ln(), -4000.0, 150_000.0, 1e-6, 200)
-        .map_err(|e| anyhow::anyhow!("no altitude gives q = {q_pa} Pa at M {mach}: {e}"))?;
-    Ok(root.x)
-}
-
 /// Runs `arcc engine`.
 pub fn run(a: Args) -> anyhow::Result<()> {
     let h = match (a.altitude_m, a.q_pa) {
         (Some(h), _) => h,
-        (None, Some(q)) => altitude_for_q(a.mach, q)?,
+        (None, Some(q)) => {
+            crate::atmosphere::altitude_for_dynamic_pressure(a.mach, q).ok_or_else(|| {
+                anyhow::anyhow!(
+                    "q = {q} Pa at M {} needs an ambient pressure outside the USSA 1976 \
+                     between -4 and 150 km",
+                    a.mach
+                )
+            })?
+        }
         (None, None) => anyhow::bail!("give --altitude-m or --q-pa"),
     };
     let atm = crate::atmosphere::ussa1976(h)?;

@@ -117,12 +117,13 @@ pub fn equilibrium_exit(
     let v_top = impulse_n / mdot;
     let state = |v: f64, warm: &mut Option<EquilibriumState>| {
         let p = (impulse_n - mdot * v) / area_m2;
-        let s =
-            equilibrium_hp(&elements, h0 - 0.5 * v * v, p, warm.as_ref()).map_err(|source| {
-                ArccError::Thermo {
-                    what: "burner exit equilibrium",
-                    source,
-                }
+        let h = h0 - 0.5 * v * v;
+        // A warm start from a far state can fail where a cold start converges.
+        let s = equilibrium_hp(&elements, h, p, warm.as_ref())
+            .or_else(|_| equilibrium_hp(&elements, h, p, None))
+            .map_err(|source| ArccError::Thermo {
+                what: "burner exit equilibrium",
+                source,
             })?;
         *warm = Some(s.clone());
         Ok::<_, ArccError>(s)
@@ -160,8 +161,13 @@ pub fn equilibrium_exit(
         Branch::Subsonic => (1e-4 * v_top, v_s),
         Branch::Supersonic => (v_s, 0.999_999 * v_top),
     };
-    let root = crate::numerics::brent(|v| flux(v, warm), lo, hi, 1e-12 * v_top, 200)?;
-    let v = root.x;
+    // At the choking limit (margin ≈ 0) both roots are the sonic point, and a re-evaluation
+    // there may round below zero: the exit is then sonic.
+    let v = match crate::numerics::brent(|v| flux(v, warm), lo, hi, 1e-12 * v_top, 200) {
+        Ok(root) => root.x,
+        Err(crate::numerics::RootError::NotBracketed { .. }) if margin < 1e-9 => v_s,
+        Err(e) => return Err(e.into()),
+    };
     let s = state(v, warm)?;
     let flow = Flow {
         gas: Gas::new(s.moles_per_kg),

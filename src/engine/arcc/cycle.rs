@@ -4,13 +4,15 @@
 //! | phase | unknown | condition |
 //! |---|---|---|
 //! | scram | none (air = the started capture, supersonic 1 → 5) | the burner does not choke; if it would, the duct fuel is cut back until it does not (dual-mode limit) |
-//! | ram | the air's total pressure behind the isolator's shock train, between the normal-shock and the ramp-shock value (air = the started capture) | thermal choking at the burner exit, M5 = 1 |
+//! | ram | the air's total pressure behind the isolator's shock train, between the normal-shock and the ramp-shock value (air = the started capture) | thermal choking at the burner exit, M5 = 1; where even the normal shock leaves the burner unchoked, the normal shock (a fallback behind scram) |
 //! | ejector | the entrained air flow, up to the Fabri limit, the struts' choking and the capture | the burned flow leaves the duct: p5 = p∞ with M5 < 1, or M5 = 1 |
 //! | rocket | none | no air: q∞ below `airbreathing_q_min_pa`, or no other phase closes |
 //!
-//! The phases are tried fastest first; the phase of the previous call is tried first of all
-//! and kept while it closes (the hysteresis: a phase ends only when its solution stops
-//! existing, so the engine does not chatter between two phases on consecutive steps).
+//! The phases are tried fastest first. A started inlet stays started: when the previous call
+//! was ram or scram, that phase is tried first of all and kept while it closes (the inlet's
+//! start/unstart hysteresis, Heiser & Pratt 1994, §6.2), so the engine does not chatter
+//! between ram and scram on consecutive steps; it leaves ram or scram only when that phase's
+//! solution stops existing.
 
 use super::duct::{solve, DuctInputs, DuctSolution};
 use super::gas::Branch;
@@ -116,13 +118,31 @@ pub fn ram(
         Err(_) => f64::NAN,
     };
     let (r_lo, r_hi) = (residual(p0_ns), residual(s.p0_pa));
-    if !(r_lo.is_finite() && r_hi.is_finite()) || r_hi < 0.0 || r_lo > 0.0 {
-        return Ok(None); // unstarted (r_hi < 0) or the shock train is swallowed (r_lo > 0)
+    if !(r_lo.is_finite() && r_hi.is_finite()) || r_hi < 0.0 {
+        return Ok(None); // unstarted: even the ramp shock's recovery chokes the burner
+    }
+    if r_lo > 0.0 {
+        // Even a normal shock leaves the burner unchoked: a ramjet with a normal shock in the
+        // isolator and a subsonic exit (the evaluation prefers scram where scram closes).
+        let duct = solve(d, air, p0_ns, Branch::Subsonic, 1.0, warm)?;
+        return Ok(Some(Closed {
+            phase: OperatingPhase::Ram,
+            duct,
+            constraint: EjectorConstraint::NormalShock,
+        }));
     }
     let root = crate::numerics::brent(&mut residual, p0_ns, s.p0_pa, REL_TOL * s.p0_pa, MAX_ITER)?;
-    // The root may sit on the choked side by a rounding: take the nearest unchoked point.
-    let p0 = (root.x * (1.0 + 1e-9)).min(s.p0_pa);
-    let duct = solve(d, air, p0, Branch::Subsonic, 1.0, warm)?;
+    // The root may sit on the choked side by a rounding: step to the nearest unchoked point.
+    let mut p0 = root.x;
+    let mut duct = solve(d, air, p0, Branch::Subsonic, 1.0, warm);
+    for k in 1..=40 {
+        if duct.is_ok() {
+            break;
+        }
+        p0 = (root.x * (1.0 + 1e-9 * f64::from(k * k))).min(s.p0_pa);
+        duct = solve(d, air, p0, Branch::Subsonic, 1.0, warm);
+    }
+    let duct = duct?;
     Ok(Some(Closed {
         phase: OperatingPhase::Ram,
         duct,

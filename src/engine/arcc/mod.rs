@@ -103,6 +103,8 @@ pub enum EjectorConstraint {
     Capture,
     /// Ram: thermal choking at the burner exit sets the shock train.
     ThermalChoke,
+    /// Ram: a normal shock in the isolator, and still the burner does not choke.
+    NormalShock,
     /// Scram: the duct fuel is cut back to the most that does not choke the burner.
     FuelLimited,
     /// Rocket: no air.
@@ -192,10 +194,14 @@ impl ArccEngine {
         };
         // Above the sensible atmosphere (low q in supersonic flight) the duct takes no air; at
         // low speed the ejector pumps its own air whatever q.
-        let closed = if (x.mach > 1.0 && q < p.airbreathing_q_min_pa) || p_inf < 1.0 {
+        // Beyond the species data behind the ramp shock (above about M 20 at high α, 6000 K)
+        // the duct cannot be modelled and is taken to be closed: the rockets fire alone.
+        let inl = if (x.mach > 1.0 && q < p.airbreathing_q_min_pa) || p_inf < 1.0 {
             None
         } else {
-            let inl = inlet::inlet(p, &fs, self.air)?;
+            inlet::inlet(p, &fs, self.air).ok()
+        };
+        let closed = if let Some(inl) = inl {
             let air_at_1 = inl.started.map(|s| s.flow).unwrap_or(inl.free);
             let d = duct::DuctInputs {
                 params: p,
@@ -210,12 +216,18 @@ impl ArccEngine {
                 OperatingPhase::Ram,
                 OperatingPhase::Ejector,
             ];
-            if let Some(prev) = warm.phase.filter(|ph| *ph != OperatingPhase::Rocket) {
+            // A started inlet stays started (the inlet's start/unstart hysteresis): ram or
+            // scram is kept while it closes. The ejector is never preferred over them.
+            let started = [OperatingPhase::Ram, OperatingPhase::Scram];
+            if let Some(prev) = warm.phase.filter(|ph| started.contains(ph)) {
                 order.retain(|ph| *ph != prev);
                 order.insert(0, prev);
             }
-            let mut found = None;
+            let mut found: Option<(cycle::Closed, inlet::InletState)> = None;
             for ph in order {
+                if ph == OperatingPhase::Ejector && found.is_some() {
+                    break; // a ram fallback beats the ejector
+                }
                 let eq = &mut warm.equilibrium;
                 let r = match ph {
                     OperatingPhase::Scram => cycle::scram(&d, &inl, eq),
@@ -224,11 +236,18 @@ impl ArccEngine {
                 };
                 // A phase whose solution fails numerically is treated as not closing.
                 if let Ok(Some(c)) = r {
-                    found = Some((c, inl));
-                    break;
+                    let fallback = c.constraint == EjectorConstraint::NormalShock;
+                    if found.is_none() || !fallback {
+                        found = Some((c, inl));
+                    }
+                    if !fallback {
+                        break;
+                    }
                 }
             }
             found
+        } else {
+            None
         };
         let Some((c, inl)) = closed else {
             warm.phase = Some(OperatingPhase::Rocket);
