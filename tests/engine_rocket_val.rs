@@ -31,27 +31,45 @@ fn val_full_throttle_vacuum_matches_cea() {
     assert!((o.lox_flow_kg_s / o.lh2_flow_kg_s - 6.0).abs() < 1e-12);
 }
 
-/// Holding c* and Cf from 100 bar is within 1 % of a full evaluation at 30 bar, O/F 5.5
-/// (between table nodes), sea level.
+/// Part throttle (issue 11): at 12 random (pc, O/F, p∞) points within 10–100 bar, O/F 3–8 and
+/// 0–101 kPa, the tabulated flow and thrust agree with a full equilibrium evaluation
+/// (`rocket_performance` at that pc and O/F) to 0.2 %, the issue's bound for the bilinear
+/// table in (O/F, ln pc). The worst deviations are printed (docs/engine.md).
 #[test]
-fn regress_throttled_point_within_one_percent_of_full_evaluation() {
+fn val_part_throttle_matches_full_equilibrium_at_random_points() {
     let e = engine(20.0);
-    let o = e.evaluate(0.3, 5.5, 101_325.0).unwrap();
-    let mut input = RocketInput::lox_lh2(30e5, 5.5, 20.0);
-    input.throat_area_m2 = Some(8.0 * 0.035);
-    let full = rocket_performance(&input).unwrap();
-    let mdot = full.shifting.mass_flow_kg_s.unwrap();
-    let thrust = full.shifting.cf_ambient * 30e5 * 8.0 * 0.035;
-    assert!(
-        (o.propellant_flow_kg_s / mdot - 1.0).abs() < 0.01,
-        "{} vs {mdot}",
-        o.propellant_flow_kg_s
-    );
-    assert!(
-        (o.thrust_axial_n / thrust - 1.0).abs() < 0.01,
-        "{} vs {thrust}",
-        o.thrust_axial_n
-    );
+    let mut seed = 0x9e37_79b9_7f4a_7c15_u64;
+    let mut rnd = || {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        (seed >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let (mut worst_flow, mut worst_thrust) = (0.0_f64, 0.0_f64);
+    for _ in 0..12 {
+        let throttle = 0.1 + 0.9 * rnd();
+        let of = 3.0 + 5.0 * rnd();
+        let p_inf = 101_325.0 * rnd();
+        let o = e.evaluate(throttle, of, p_inf).unwrap();
+        let pc = throttle * 100e5;
+        let mut input = RocketInput::lox_lh2(pc, of, 20.0);
+        input.throat_area_m2 = Some(8.0 * 0.035);
+        input.ambient_pressure_pa = p_inf;
+        let full = rocket_performance(&input).unwrap().shifting;
+        let mdot = full.mass_flow_kg_s.unwrap();
+        let thrust = (full.cf_ambient * pc * 8.0 * 0.035).max(0.0);
+        let (df, dt) = (
+            o.propellant_flow_kg_s / mdot - 1.0,
+            o.thrust_axial_n / thrust - 1.0,
+        );
+        worst_flow = worst_flow.max(df.abs());
+        worst_thrust = worst_thrust.max(dt.abs());
+        assert!(
+            df.abs() < 2e-3 && dt.abs() < 2e-3,
+            "pc {pc:.0} Pa, O/F {of:.3}, p {p_inf:.0} Pa: flow {df:+.2e}, thrust {dt:+.2e}"
+        );
+    }
+    eprintln!("worst: flow {worst_flow:.2e}, thrust {worst_thrust:.2e}");
 }
 
 /// Sea-level thrust is the vacuum thrust less p∞ Ae (Sutton eq. 3-30).

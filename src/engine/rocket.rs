@@ -1,23 +1,20 @@
 //! The ARCC engine's pure-rocket mode: `strut_count` LO2/LH2 rocket engines with shifting-
 //! equilibrium nozzles (c* and vacuum Cf from [`crate::thermo::rocket_performance`]).
 //!
-//! At construction the performance is tabulated over O/F 3–8 at the maximum chamber pressure;
-//! a step interpolates it linearly in O/F. Holding c* and Cf fixed over the throttle range
-//! neglects their chamber-pressure dependence (dissociation), under 1 % between 10 and 100 bar
-//! for LO2/LH2 (CEA; checked by a test here against a full evaluation at 30 bar).
+//! At construction the performance is tabulated over O/F 3–8 (step 0.25) and five chamber
+//! pressures between the minimum and the maximum, evenly in ln pc (the ARCC engine's rocket
+//! table, [`crate::engine::arcc::primary::Primary`]); a step interpolates it bilinearly in O/F
+//! and ln pc. Against full equilibrium evaluations at 12 random (pc, O/F, p∞) points the flow
+//! and the thrust are within 0.2 % (`tests/engine_rocket_val.rs`; measured worst: flow
+//! 1.7e-4, thrust 6.7e-5).
 //!
 //! Throttle sets the chamber pressure, pc = max(τ pc_max, pc_min) for τ > 0; the flow is
 //! ṁ = pc A*/c*, the thrust F = Cf,vac pc A* − p∞ Ae (Sutton & Biblarz, *Rocket Propulsion
 //! Elements*, 9th ed., eq. 3-30 and 3-32), floored at zero.
 
 use crate::constants::G0_M_S2;
-use crate::thermo::{rocket_performance, RocketInput, ThermoError};
+use crate::engine::arcc::primary::{Primary, OF_MAX, OF_MIN};
 use serde::{Deserialize, Serialize};
-
-/// The O/F grid of the performance table.
-const OF_MIN: f64 = 3.0;
-const OF_MAX: f64 = 8.0;
-const OF_STEP: f64 = 0.25;
 
 /// Parameters of the rocket engines.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -64,32 +61,18 @@ pub enum RocketEngineError {
     #[error(transparent)]
     Invalid(#[from] crate::validation::InvalidValue),
     /// The thermochemistry failed while tabulating.
-    #[error("rocket performance at O/F {mixture_ratio}: {source}")]
-    Thermo {
-        /// The O/F being evaluated.
-        mixture_ratio: f64,
-        /// The cause.
-        source: ThermoError,
-    },
+    #[error("rocket performance table: {0}")]
+    Table(crate::engine::arcc::ArccError),
 }
 
 impl crate::validation::ErrorClass for RocketEngineError {
-    /// Bad parameters or inputs: no; a thermochemistry failure: as [`ThermoError`] says.
+    /// Bad parameters or inputs: no; a thermochemistry failure: as the table's error says.
     fn may_succeed_with_smaller_step(&self) -> bool {
         match self {
             RocketEngineError::Invalid(_) => false,
-            RocketEngineError::Thermo { source, .. } => source.may_succeed_with_smaller_step(),
+            RocketEngineError::Table(e) => e.may_succeed_with_smaller_step(),
         }
     }
-}
-
-/// One row of the performance table.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-struct Row {
-    cstar_m_s: f64,
-    cf_vac: f64,
-    exit_pressure_ratio: f64,
-    exit_mach: f64,
 }
 
 /// The engines with their tabulated performance.
@@ -97,7 +80,7 @@ struct Row {
 pub struct RocketEngine {
     /// Parameters.
     pub params: RocketEngineParams,
-    table: Vec<Row>,
+    table: Primary,
 }
 
 /// The engine's outputs for one operating point.
@@ -154,39 +137,14 @@ impl RocketEngine {
             "must exceed 1"
         );
         crate::rule!(p.thrust_offset_m, true, "must be finite");
-        let n = ((OF_MAX - OF_MIN) / OF_STEP).round() as usize + 1;
-        let mut table = Vec::with_capacity(n);
-        for i in 0..n {
-            let of = OF_MIN + i as f64 * OF_STEP;
-            let input =
-                RocketInput::lox_lh2(p.chamber_pressure_max_pa, of, p.rocket_expansion_ratio);
-            let perf = rocket_performance(&input).map_err(|source| RocketEngineError::Thermo {
-                mixture_ratio: of,
-                source,
-            })?;
-            let s = &perf.shifting;
-            table.push(Row {
-                cstar_m_s: s.cstar_m_s,
-                cf_vac: s.cf_vac,
-                exit_pressure_ratio: s.exit.state.pressure_pa / p.chamber_pressure_max_pa,
-                exit_mach: s.exit.mach,
-            });
-        }
+        let table = Primary::new(
+            p.chamber_pressure_min_pa,
+            p.chamber_pressure_max_pa,
+            p.rocket_expansion_ratio,
+            p.rocket_expansion_ratio,
+        )
+        .map_err(RocketEngineError::Table)?;
         Ok(Self { params, table })
-    }
-
-    fn row(&self, of: f64) -> Row {
-        let x = ((of - OF_MIN) / OF_STEP).clamp(0.0, (self.table.len() - 1) as f64);
-        let i = (x.floor() as usize).min(self.table.len() - 2);
-        let w = x - i as f64;
-        let (a, b) = (self.table[i], self.table[i + 1]);
-        let lerp = |u: f64, v: f64| u + w * (v - u);
-        Row {
-            cstar_m_s: lerp(a.cstar_m_s, b.cstar_m_s),
-            cf_vac: lerp(a.cf_vac, b.cf_vac),
-            exit_pressure_ratio: lerp(a.exit_pressure_ratio, b.exit_pressure_ratio),
-            exit_mach: lerp(a.exit_mach, b.exit_mach),
-        }
     }
 
     /// The engines at throttle `throttle` (0–1), mixture ratio `mixture_ratio` (3–8) and
@@ -222,10 +180,10 @@ impl RocketEngine {
         let pc = (throttle * p.chamber_pressure_max_pa).max(p.chamber_pressure_min_pa);
         let throat = p.rocket_throat_area_m2 * f64::from(p.strut_count);
         let exit = throat * p.rocket_expansion_ratio;
-        let r = self.row(mixture_ratio);
-        let mdot = pc * throat / r.cstar_m_s;
+        let r = self.table.at(pc, mixture_ratio, throat);
+        let mdot = r.mass_flow_kg_s;
         let thrust = (r.cf_vac * pc * throat - ambient_pressure_pa * exit).max(0.0);
-        let pe = r.exit_pressure_ratio * pc;
+        let pe = r.exit.p_pa;
         Ok(RocketEngineOutputs {
             thrust_axial_n: thrust,
             thrust_normal_n: 0.0,

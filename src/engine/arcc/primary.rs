@@ -13,11 +13,11 @@ use crate::thermo::data::N_SPECIES;
 use crate::thermo::{rocket_performance, RocketInput};
 use serde::{Deserialize, Serialize};
 
-/// The O/F grid: 3 to 8 in steps of 0.5.
+/// The O/F grid: 3 to 8 in steps of 0.25.
 pub const OF_MIN: f64 = 3.0;
 /// Largest tabulated O/F.
 pub const OF_MAX: f64 = 8.0;
-const OF_STEP: f64 = 0.5;
+const OF_STEP: f64 = 0.25;
 /// Chamber-pressure nodes between pc_min and pc_max, evenly spaced in ln pc.
 const PC_NODES: usize = 5;
 
@@ -29,6 +29,8 @@ struct Node {
     exit_t_k: f64,
     exit_v_m_s: f64,
     exit_gas: Gas,
+    exit_mach: f64,
+    cf_vac: f64,
     cf_vac_total: f64,
 }
 
@@ -52,13 +54,18 @@ pub struct PrimaryState {
     pub mass_flow_kg_s: f64,
     /// The exhaust at the rocket exit plane, station 2.
     pub exit: Flow,
+    /// Vacuum thrust coefficient at the rockets' own area ratio.
+    pub cf_vac: f64,
+    /// Exit Mach number at the rockets' own area ratio (shifting equilibrium).
+    pub exit_mach: f64,
     /// Vacuum thrust coefficient at the engine's total area ratio (rocket phase).
     pub cf_vac_total: f64,
 }
 
 impl Primary {
     /// Tabulates the rockets between `pc_min_pa` and `pc_max_pa` for the area ratios
-    /// `rocket_area_ratio` (station 2) and `total_area_ratio` (A_e/A*).
+    /// `rocket_area_ratio` (station 2) and `total_area_ratio` (A_e/A*; a value not above the
+    /// rockets' own is the rockets' own, as for `rocket_engine`).
     pub fn new(
         pc_min_pa: f64,
         pc_max_pa: f64,
@@ -81,7 +88,11 @@ impl Primary {
                     })
                 };
                 let own = at(rocket_area_ratio)?.shifting;
-                let total = at(total_area_ratio.max(rocket_area_ratio * 1.0001))?.shifting;
+                let cf_vac_total = if total_area_ratio > rocket_area_ratio {
+                    at(total_area_ratio)?.shifting.cf_vac
+                } else {
+                    own.cf_vac
+                };
                 let e = &own.exit;
                 let mut n = [0.0; N_SPECIES];
                 n.copy_from_slice(&e.state.moles_per_kg);
@@ -91,7 +102,9 @@ impl Primary {
                     exit_t_k: e.state.temperature_k,
                     exit_v_m_s: e.velocity_m_s,
                     exit_gas: Gas::new(n),
-                    cf_vac_total: total.cf_vac,
+                    exit_mach: e.mach,
+                    cf_vac: own.cf_vac,
+                    cf_vac_total,
                 });
             }
         }
@@ -139,6 +152,8 @@ impl Primary {
                 v_m_s: mix(&|n| n.exit_v_m_s),
                 mass_flow_kg_s: mdot,
             },
+            cf_vac: mix(&|n| n.cf_vac),
+            exit_mach: mix(&|n| n.exit_mach),
             cf_vac_total: mix(&|n| n.cf_vac_total),
         }
     }
