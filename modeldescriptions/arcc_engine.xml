@@ -65,24 +65,25 @@
     <!-- 41 --><ScalarVariable name="chamber_pressure_pa" valueReference="40" description="Rocket chamber pressure (0 when off)" causality="output" variability="continuous" initial="calculated"><Real unit="Pa"/></ScalarVariable>
     <!-- 42 --><ScalarVariable name="nozzle_exit_pressure_ratio" valueReference="41" description="Exit pressure of the expansion over ambient (capped at 1e6; 0 when off)" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
     <!-- 43 --><ScalarVariable name="nozzle_exit_mach" valueReference="42" description="Mach number at the end of the expansion (0 when off)" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
-    <!-- 44 --><ScalarVariable name="station_1_pressure_pa" valueReference="43" description="Static pressure at station 1 (inlet, air)" causality="output" variability="continuous" initial="calculated"><Real unit="Pa"/></ScalarVariable>
-    <!-- 45 --><ScalarVariable name="station_1_temperature_k" valueReference="44" description="Static temperature at station 1 (inlet, air)" causality="output" variability="continuous" initial="calculated"><Real unit="K"/></ScalarVariable>
-    <!-- 46 --><ScalarVariable name="station_1_mach" valueReference="45" description="Mach number at station 1 (inlet, air)" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
-    <!-- 47 --><ScalarVariable name="station_2_pressure_pa" valueReference="46" description="Static pressure at station 2 (rocket exit)" causality="output" variability="continuous" initial="calculated"><Real unit="Pa"/></ScalarVariable>
-    <!-- 48 --><ScalarVariable name="station_2_temperature_k" valueReference="47" description="Static temperature at station 2 (rocket exit)" causality="output" variability="continuous" initial="calculated"><Real unit="K"/></ScalarVariable>
-    <!-- 49 --><ScalarVariable name="station_2_mach" valueReference="48" description="Mach number at station 2 (rocket exit)" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
-    <!-- 50 --><ScalarVariable name="station_3_pressure_pa" valueReference="49" description="Static pressure at station 3 (start of mixing, air side)" causality="output" variability="continuous" initial="calculated"><Real unit="Pa"/></ScalarVariable>
-    <!-- 51 --><ScalarVariable name="station_3_temperature_k" valueReference="50" description="Static temperature at station 3 (start of mixing, air side)" causality="output" variability="continuous" initial="calculated"><Real unit="K"/></ScalarVariable>
-    <!-- 52 --><ScalarVariable name="station_3_mach" valueReference="51" description="Mach number at station 3 (start of mixing, air side)" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
-    <!-- 53 --><ScalarVariable name="station_4_pressure_pa" valueReference="52" description="Static pressure at station 4 (start of burning)" causality="output" variability="continuous" initial="calculated"><Real unit="Pa"/></ScalarVariable>
-    <!-- 54 --><ScalarVariable name="station_4_temperature_k" valueReference="53" description="Static temperature at station 4 (start of burning)" causality="output" variability="continuous" initial="calculated"><Real unit="K"/></ScalarVariable>
-    <!-- 55 --><ScalarVariable name="station_4_mach" valueReference="54" description="Mach number at station 4 (start of burning)" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
-    <!-- 56 --><ScalarVariable name="station_5_pressure_pa" valueReference="55" description="Static pressure at station 5 (burner exit)" causality="output" variability="continuous" initial="calculated"><Real unit="Pa"/></ScalarVariable>
-    <!-- 57 --><ScalarVariable name="station_5_temperature_k" valueReference="56" description="Static temperature at station 5 (burner exit)" causality="output" variability="continuous" initial="calculated"><Real unit="K"/></ScalarVariable>
-    <!-- 58 --><ScalarVariable name="station_5_mach" valueReference="57" description="Mach number at station 5 (burner exit)" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
-    <!-- 59 --><ScalarVariable name="station_e_pressure_pa" valueReference="58" description="Static pressure at station e (end of the external expansion)" causality="output" variability="continuous" initial="calculated"><Real unit="Pa"/></ScalarVariable>
-    <!-- 60 --><ScalarVariable name="station_e_temperature_k" valueReference="59" description="Static temperature at station e (end of the external expansion)" causality="output" variability="continuous" initial="calculated"><Real unit="K"/></ScalarVariable>
-    <!-- 61 --><ScalarVariable name="station_e_mach" valueReference="60" description="Mach number at station e (end of the external expansion)" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 44 --><ScalarVariable name="nozzle_separated" valueReference="43" description="The rocket-phase jet has separated from the duct and ramp it cannot fill (false while the duct breathes)" causality="output" variability="discrete" initial="calculated"><Boolean/></ScalarVariable>
+    <!-- 45 --><ScalarVariable name="station_1_pressure_pa" valueReference="44" description="Static pressure at station 1 (inlet, air)" causality="output" variability="continuous" initial="calculated"><Real unit="Pa"/></ScalarVariable>
+    <!-- 46 --><ScalarVariable name="station_1_temperature_k" valueReference="45" description="Static temperature at station 1 (inlet, air)" causality="output" variability="continuous" initial="calculated"><Real unit="K"/></ScalarVariable>
+    <!-- 47 --><ScalarVariable name="station_1_mach" valueReference="46" description="Mach number at station 1 (inlet, air)" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 48 --><ScalarVariable name="station_2_pressure_pa" valueReference="47" description="Static pressure at station 2 (rocket exit)" causality="output" variability="continuous" initial="calculated"><Real unit="Pa"/></ScalarVariable>
+    <!-- 49 --><ScalarVariable name="station_2_temperature_k" valueReference="48" description="Static temperature at station 2 (rocket exit)" causality="output" variability="continuous" initial="calculated"><Real unit="K"/></ScalarVariable>
+    <!-- 50 --><ScalarVariable name="station_2_mach" valueReference="49" description="Mach number at station 2 (rocket exit)" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 51 --><ScalarVariable name="station_3_pressure_pa" valueReference="50" description="Static pressure at station 3 (start of mixing, air side)" causality="output" variability="continuous" initial="calculated"><Real unit="Pa"/></ScalarVariable>
+    <!-- 52 --><ScalarVariable name="station_3_temperature_k" valueReference="51" description="Static temperature at station 3 (start of mixing, air side)" causality="output" variability="continuous" initial="calculated"><Real unit="K"/></ScalarVariable>
+    <!-- 53 --><ScalarVariable name="station_3_mach" valueReference="52" description="Mach number at station 3 (start of mixing, air side)" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 54 --><ScalarVariable name="station_4_pressure_pa" valueReference="53" description="Static pressure at station 4 (start of burning)" causality="output" variability="continuous" initial="calculated"><Real unit="Pa"/></ScalarVariable>
+    <!-- 55 --><ScalarVariable name="station_4_temperature_k" valueReference="54" description="Static temperature at station 4 (start of burning)" causality="output" variability="continuous" initial="calculated"><Real unit="K"/></ScalarVariable>
+    <!-- 56 --><ScalarVariable name="station_4_mach" valueReference="55" description="Mach number at station 4 (start of burning)" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 57 --><ScalarVariable name="station_5_pressure_pa" valueReference="56" description="Static pressure at station 5 (burner exit)" causality="output" variability="continuous" initial="calculated"><Real unit="Pa"/></ScalarVariable>
+    <!-- 58 --><ScalarVariable name="station_5_temperature_k" valueReference="57" description="Static temperature at station 5 (burner exit)" causality="output" variability="continuous" initial="calculated"><Real unit="K"/></ScalarVariable>
+    <!-- 59 --><ScalarVariable name="station_5_mach" valueReference="58" description="Mach number at station 5 (burner exit)" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 60 --><ScalarVariable name="station_e_pressure_pa" valueReference="59" description="Static pressure at station e (end of the external expansion)" causality="output" variability="continuous" initial="calculated"><Real unit="Pa"/></ScalarVariable>
+    <!-- 61 --><ScalarVariable name="station_e_temperature_k" valueReference="60" description="Static temperature at station e (end of the external expansion)" causality="output" variability="continuous" initial="calculated"><Real unit="K"/></ScalarVariable>
+    <!-- 62 --><ScalarVariable name="station_e_mach" valueReference="61" description="Mach number at station e (end of the external expansion)" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -117,6 +118,7 @@
       <Unknown index="59" dependencies="23 24 25 26 27 28 29 30"/>
       <Unknown index="60" dependencies="23 24 25 26 27 28 29 30"/>
       <Unknown index="61" dependencies="23 24 25 26 27 28 29 30"/>
+      <Unknown index="62" dependencies="23 24 25 26 27 28 29 30"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="31"/>
@@ -150,6 +152,7 @@
       <Unknown index="59"/>
       <Unknown index="60"/>
       <Unknown index="61"/>
+      <Unknown index="62"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

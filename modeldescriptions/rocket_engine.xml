@@ -48,6 +48,7 @@
     <!-- 24 --><ScalarVariable name="chamber_pressure_pa" valueReference="23" description="Rocket chamber pressure (0 when off)" causality="output" variability="continuous" initial="calculated"><Real unit="Pa"/></ScalarVariable>
     <!-- 25 --><ScalarVariable name="nozzle_exit_pressure_ratio" valueReference="24" description="Nozzle exit pressure over ambient (capped at 1e6; 0 when off)" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
     <!-- 26 --><ScalarVariable name="nozzle_exit_mach" valueReference="25" description="Nozzle exit Mach number (0 when off)" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 27 --><ScalarVariable name="nozzle_separated" valueReference="26" description="The flow has separated from the nozzle wall (Summerfield: exit pressure below 0.4 of ambient)" causality="output" variability="discrete" initial="calculated"><Boolean/></ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -64,6 +65,7 @@
       <Unknown index="24" dependencies="8 11 12 13"/>
       <Unknown index="25" dependencies="8 11 12 13"/>
       <Unknown index="26" dependencies="8 11 12 13"/>
+      <Unknown index="27" dependencies="8 11 12 13"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="14"/>
@@ -79,6 +81,7 @@
       <Unknown index="24"/>
       <Unknown index="25"/>
       <Unknown index="26"/>
+      <Unknown index="27"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -115,3 +115,36 @@ fn off_and_errors() {
     .unwrap_err();
     assert!(bad.to_string().contains("strut_count"));
 }
+
+/// Separation (issue 11): along a sea-level throttle-down of the ε 20 default, the nozzle is
+/// attached at 100 bar (p_e ≈ 0.5 p∞) and separated at 20 bar (p_e ≈ 0.11 p∞, beyond
+/// Summerfield's 0.4), where the thrust is above the attached-flow value computed by full
+/// equilibrium (the book's §2.2 remark on ground tests). The gain is printed.
+#[test]
+fn val_separated_nozzle_gives_more_than_attached_thrust() {
+    let e = engine(20.0);
+    let throat = 8.0 * 0.035;
+    let full = e.evaluate(1.0, 6.0, 101_325.0).unwrap();
+    assert!(!full.nozzle_separated, "{full:?}");
+    for pc_bar in [40.0, 30.0, 20.0, 10.0] {
+        let tau = pc_bar / 100.0;
+        let o = e.evaluate(tau, 6.0, 101_325.0).unwrap();
+        let mut input = RocketInput::lox_lh2(pc_bar * 1e5, 6.0, 20.0);
+        input.ambient_pressure_pa = 101_325.0;
+        let perf = rocket_performance(&input).unwrap().shifting;
+        let attached = (perf.cf_vac * pc_bar * 1e5 * throat - 101_325.0 * 20.0 * throat).max(0.0);
+        let pe_ratio = perf.exit.state.pressure_pa / 101_325.0;
+        eprintln!(
+            "{pc_bar} bar: p_e/p∞ {pe_ratio:.3}, separated {}, thrust {:.0} N, attached {attached:.0} N ({:+.1} %)",
+            o.nozzle_separated,
+            o.thrust_axial_n,
+            100.0 * (o.thrust_axial_n / attached - 1.0)
+        );
+        if pe_ratio < 0.4 {
+            assert!(
+                o.nozzle_separated && o.thrust_axial_n > attached,
+                "{pc_bar} bar: {o:?}"
+            );
+        }
+    }
+}

@@ -10,10 +10,19 @@
 //!
 //! Throttle sets the chamber pressure, pc = max(τ pc_max, pc_min) for τ > 0; the flow is
 //! ṁ = pc A*/c*, the thrust F = Cf,vac pc A* − p∞ Ae (Sutton & Biblarz, *Rocket Propulsion
-//! Elements*, 9th ed., eq. 3-30 and 3-32), floored at zero.
+//! Elements*, 9th ed., eq. 3-30 and 3-32), floored at zero. Past the Summerfield criterion
+//! (p_e < 0.4 p∞, [`SEPARATION_PRESSURE_RATIO`]) the flow has separated, and the thrust is
+//! that of the nozzle cut where the pressure is 0.4 p∞: higher than the attached value, as the
+//! book (§2.2) remarks of ground tests.
 
 use crate::constants::G0_M_S2;
 use crate::engine::arcc::primary::{Primary, OF_MAX, OF_MIN};
+
+/// The Summerfield separation criterion: the flow leaves an over-expanded nozzle's wall where
+/// its pressure falls to this share of the ambient (Summerfield, Foster & Swan, *Jet
+/// Propulsion* 24, 1954; Sutton & Biblarz, *Rocket Propulsion Elements*, 9th ed., §3.3, give
+/// 0.25–0.40; the upper value, as the `rocket_expansion_ratio` default's reason uses).
+pub const SEPARATION_PRESSURE_RATIO: f64 = 0.4;
 use serde::{Deserialize, Serialize};
 
 /// Parameters of the rocket engines.
@@ -104,8 +113,10 @@ pub struct RocketEngineOutputs {
     pub chamber_pressure_pa: f64,
     /// Nozzle exit pressure over the ambient pressure (capped at 1e6 in vacuum); 0 when off.
     pub nozzle_exit_pressure_ratio: f64,
-    /// Nozzle exit Mach number; 0 when off.
+    /// Nozzle exit Mach number (at the separation point when separated); 0 when off.
     pub nozzle_exit_mach: f64,
+    /// The flow has separated from the nozzle wall (Summerfield criterion).
+    pub nozzle_separated: bool,
 }
 
 use crate::validation::require as invalid;
@@ -182,8 +193,21 @@ impl RocketEngine {
         let exit = throat * p.rocket_expansion_ratio;
         let r = self.table.at(pc, mixture_ratio, throat);
         let mdot = r.mass_flow_kg_s;
-        let thrust = (r.cf_vac * pc * throat - ambient_pressure_pa * exit).max(0.0);
-        let pe = r.exit.p_pa;
+        let attached = (r.cf_vac * pc * throat - ambient_pressure_pa * exit).max(0.0);
+        let (mut thrust, mut pe, mut mach, mut separated) =
+            (attached, r.exit.p_pa, r.exit_mach, false);
+        // Summerfield: past p_e < 0.4 p∞ the jet leaves the wall where its pressure is 0.4 p∞,
+        // and the wall beyond sees about p∞: the nozzle acts as one cut at that point (frozen
+        // from the tabulated exit state back to that pressure).
+        let p_sep = SEPARATION_PRESSURE_RATIO * ambient_pressure_pa;
+        if r.exit.p_pa < p_sep {
+            if let Ok(s) = r.exit.isentropic_to(p_sep) {
+                let cut = mdot * s.v_m_s + (p_sep - ambient_pressure_pa) * s.area_m2();
+                if cut > attached {
+                    (thrust, pe, mach, separated) = (cut, p_sep, s.mach(), true);
+                }
+            }
+        }
         Ok(RocketEngineOutputs {
             thrust_axial_n: thrust,
             thrust_normal_n: 0.0,
@@ -194,7 +218,8 @@ impl RocketEngine {
             specific_impulse_s: thrust / (mdot * G0_M_S2),
             chamber_pressure_pa: pc,
             nozzle_exit_pressure_ratio: (pe / ambient_pressure_pa.max(pe * 1e-6)).min(1e6),
-            nozzle_exit_mach: r.exit_mach,
+            nozzle_exit_mach: mach,
+            nozzle_separated: separated,
         })
     }
 }

@@ -63,7 +63,7 @@ impl CoreModel for Mapping {
         arcc::write_fields! { v, o, Vr, [
             thrust_axial_n, thrust_normal_n, thrust_moment_nm, propellant_flow_kg_s, lox_flow_kg_s,
             lh2_flow_kg_s, air_flow_kg_s, specific_impulse_s, thrust_augmentation,
-            chamber_pressure_pa, nozzle_exit_pressure_ratio, nozzle_exit_mach,
+            chamber_pressure_pa, nozzle_exit_pressure_ratio, nozzle_exit_mach, nozzle_separated,
         ] }
         v.set_integer(Vr::operating_phase, o.operating_phase as i32);
         let st = &o.stations;

@@ -52,7 +52,7 @@ impl CoreModel for Mapping {
         arcc::write_fields! { v, o, Vr, [
             thrust_axial_n, thrust_normal_n, thrust_moment_nm, propellant_flow_kg_s, lox_flow_kg_s,
             lh2_flow_kg_s, specific_impulse_s, chamber_pressure_pa, nozzle_exit_pressure_ratio,
-            nozzle_exit_mach,
+            nozzle_exit_mach, nozzle_separated,
         ] }
         v.set_real(Vr::air_flow_kg_s, 0.0);
         v.set_real(Vr::thrust_augmentation, 1.0);

@@ -30,4 +30,5 @@ arcc::fmi2_variables! {
     chamber_pressure_pa: Real, Output, Continuous, "Pa", start None, "Rocket chamber pressure (0 when off)", deps [ambient_pressure_pa, throttle, mixture_ratio, propellant_exhausted];
     nozzle_exit_pressure_ratio: Real, Output, Continuous, "", start None, "Nozzle exit pressure over ambient (capped at 1e6; 0 when off)", deps [ambient_pressure_pa, throttle, mixture_ratio, propellant_exhausted];
     nozzle_exit_mach: Real, Output, Continuous, "", start None, "Nozzle exit Mach number (0 when off)", deps [ambient_pressure_pa, throttle, mixture_ratio, propellant_exhausted];
+    nozzle_separated: Boolean, Output, Discrete, "", start None, "The flow has separated from the nozzle wall (Summerfield: exit pressure below 0.4 of ambient)", deps [ambient_pressure_pa, throttle, mixture_ratio, propellant_exhausted];
 }

@@ -295,6 +295,7 @@ impl ArccEngine {
             chamber_pressure_pa: pc,
             nozzle_exit_pressure_ratio: (nz.exit.p_pa / p_inf).min(1e6),
             nozzle_exit_mach: nz.exit.mach(),
+            nozzle_separated: false,
             specific_thrust_air_n_s_kg: thrust / air,
             propulsive_efficiency: if v0 > 0.0 { v0 * (vj - v0) / heat } else { 0.0 },
             thermal_efficiency: if v0 > 0.0 {
@@ -351,6 +352,7 @@ impl ArccEngine {
         o.chamber_pressure_pa = prim.chamber_pressure_pa;
         o.nozzle_exit_pressure_ratio = (exit.p_pa / x.ambient_pressure_pa.max(1e-300)).min(1e6);
         o.nozzle_exit_mach = exit.mach();
+        o.nozzle_separated = alone > full;
         o.stations[2] = Station::of("2 rocket", &prim.exit, p.rocket_exit_area_m2());
         o.stations[7] = Station::of("e", &exit, a_e);
         o

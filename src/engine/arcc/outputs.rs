@@ -86,6 +86,8 @@ pub struct ArccOutputs {
     pub nozzle_exit_pressure_ratio: f64,
     /// Exit Mach number.
     pub nozzle_exit_mach: f64,
+    /// Rocket phase: the jet has separated from the duct and ramp it cannot fill.
+    pub nozzle_separated: bool,
     /// Specific thrust of the air F/ṁ_air (N s/kg; eq. 2.4.1.5 in thrust form).
     pub specific_thrust_air_n_s_kg: f64,
     /// Overall propulsive efficiency ηp, eq. 2.4.1.49 (0 at rest).
@@ -124,6 +126,7 @@ impl ArccOutputs {
             chamber_pressure_pa: 0.0,
             nozzle_exit_pressure_ratio: 0.0,
             nozzle_exit_mach: 0.0,
+            nozzle_separated: false,
             specific_thrust_air_n_s_kg: 0.0,
             propulsive_efficiency: 0.0,
             thermal_efficiency: 0.0,
