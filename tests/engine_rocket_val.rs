@@ -32,7 +32,8 @@ fn val_full_throttle_vacuum_matches_cea() {
 }
 
 /// Part throttle (issue 11): at 12 random (pc, O/F, p∞) points within 10–100 bar, O/F 3–8 and
-/// 0–101 kPa, the tabulated flow and thrust agree with a full equilibrium evaluation
+/// 0–101 kPa (p∞ drawn below the separation limit, where the attached reference holds), the
+/// tabulated flow and thrust agree with a full equilibrium evaluation
 /// (`rocket_performance` at that pc and O/F) to 0.2 %, the issue's bound for the bilinear
 /// table in (O/F, ln pc). The worst deviations are printed (docs/engine.md).
 #[test]
@@ -49,12 +50,21 @@ fn val_part_throttle_matches_full_equilibrium_at_random_points() {
     for _ in 0..12 {
         let throttle = 0.1 + 0.9 * rnd();
         let of = 3.0 + 5.0 * rnd();
-        let p_inf = 101_325.0 * rnd();
-        let o = e.evaluate(throttle, of, p_inf).unwrap();
         let pc = throttle * 100e5;
         let mut input = RocketInput::lox_lh2(pc, of, 20.0);
         input.throat_area_m2 = Some(8.0 * 0.035);
+        // An ambient pressure at which the nozzle runs full (p_e above Summerfield's 0.4 p∞):
+        // the attached-flow reference applies.
+        let p_e = rocket_performance(&input)
+            .unwrap()
+            .shifting
+            .exit
+            .state
+            .pressure_pa;
+        let p_inf = (101_325.0_f64).min(p_e / 0.4) * rnd();
         input.ambient_pressure_pa = p_inf;
+        let o = e.evaluate(throttle, of, p_inf).unwrap();
+        assert!(!o.nozzle_separated);
         let full = rocket_performance(&input).unwrap().shifting;
         let mdot = full.mass_flow_kg_s.unwrap();
         let thrust = (full.cf_ambient * pc * 8.0 * 0.035).max(0.0);
