@@ -30,6 +30,9 @@ def test_throttle_ramp_scales_thrust_and_flow():
     assert on.sum() >= 8
     # From the 10-bar floor (throttle 0.1) up, the flow rises with every throttle step.
     assert np.all(np.diff(r["propellant_flow_kg_s"][on]) > 0)
-    # The flow is proportional to the chamber pressure (choked throat, fixed c*).
+    # The flow is pc A*/c* (choked throat), and c* rises slowly with pc as dissociation falls
+    # (issue 11: it is tabulated over pc): the ratio falls with pc, by under 3 % over the
+    # throttle range (CEA gives about 1.5 % for LO2/LH2 between 10 and 100 bar).
     ratio = r["propellant_flow_kg_s"][on] / pc[on]
-    np.testing.assert_allclose(ratio, ratio[0], rtol=1e-12)
+    assert np.all(np.diff(ratio) <= 1e-15 * ratio[0]), ratio
+    assert ratio[0] / ratio[-1] - 1.0 < 0.03, ratio
