@@ -1,6 +1,8 @@
-//! `arcc check SYSTEM`: load the system and its FMUs and validate connections, types, units
-//! and parameters without running; print the evaluation order and the algebraic loops.
+//! `arcc check SYSTEM`: read the system and its FMUs' model descriptions and validate
+//! connections, types, units and parameters without running; print the evaluation order and
+//! the algebraic loops. No FMU code runs unless `--load` is given.
 
+use crate::master::fmu::Load;
 use crate::master::graph::{self, Block};
 use crate::master::Wiring;
 use std::fmt::Write as _;
@@ -22,6 +24,13 @@ pub struct Args {
     /// Print one JSON object.
     #[arg(long)]
     pub json: bool,
+    /// Also load each FMU's binary and resolve its functions. This runs FMU code (the
+    /// library's constructors); without it, check reads the archives' model descriptions only.
+    #[arg(long)]
+    pub load: bool,
+    /// Archive bounds.
+    #[command(flatten)]
+    pub limits: super::limits::LimitArgs,
 }
 
 /// Runs `arcc check`.
@@ -33,7 +42,13 @@ pub fn run(a: Args) -> anyhow::Result<()> {
 }
 
 fn body(a: Args, o: &mut String) -> anyhow::Result<()> {
-    let w = Wiring::load(&a.system, &a.sets)?;
+    a.limits.apply();
+    let load = if a.load {
+        Load::Binary
+    } else {
+        Load::DescriptionOnly
+    };
+    let w = Wiring::load_with(&a.system, &a.sets, load)?;
     let plan = graph::plan(&w);
     let gs: Vec<String> = plan
         .gauss_seidel

@@ -12,6 +12,7 @@ mod gasdyn;
 mod gasdyn_duct;
 mod guidance;
 mod inspect;
+mod limits;
 mod package;
 mod rocket;
 mod run;
@@ -50,7 +51,8 @@ pub enum Command {
     Run(Box<run::Args>),
     /// Print an FMU's identity and variable table.
     Inspect(inspect::Args),
-    /// Validate a system's connections, types and units without running it.
+    /// Validate a system's connections, types and units from the model descriptions; no FMU
+    /// code runs unless --load is given.
     Check(check::Args),
     /// Run a system many times over a parameter grid or a Monte Carlo sample, in parallel.
     Sweep(sweep::Args),
@@ -58,6 +60,13 @@ pub enum Command {
 
 /// Runs one parsed command line.
 pub fn run(cli: Cli) -> anyhow::Result<()> {
+    crate::master::interrupt::install();
+    let r = dispatch(cli);
+    crate::master::tempdirs::remove_run_dir();
+    r
+}
+
+fn dispatch(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
         Command::Package(a) => package::run(a),
         Command::Aero(a) => aero::run(a),

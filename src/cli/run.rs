@@ -71,6 +71,12 @@ pub struct Args {
     /// Print the summary as one JSON object.
     #[arg(long)]
     pub json: bool,
+    /// A NaN or infinite output returned with fmi2OK ends the run (default: a warning).
+    #[arg(long)]
+    pub strict: bool,
+    /// Archive bounds.
+    #[command(flatten)]
+    pub limits: super::limits::LimitArgs,
 }
 
 impl Args {
@@ -97,6 +103,7 @@ impl Args {
             coupling_iterations: self.iterate,
             profile: true,
             progress: !self.json,
+            strict: self.strict,
             ..Options::default()
         })
     }
@@ -120,6 +127,7 @@ pub fn run(a: Args) -> anyhow::Result<()> {
         crate::outfile::destination(&a.plot_out)
             .map_err(|e| anyhow::anyhow!("--plot-out {}: {e}", a.plot_out.display()))?;
     }
+    a.limits.apply();
     let wiring = Wiring::load(&a.system, &a.sets)?;
     for w in &wiring.warnings {
         eprintln!("warning: {w}");

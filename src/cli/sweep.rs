@@ -33,6 +33,9 @@ pub struct Args {
     /// Options of `arcc run` that apply to every run.
     #[command(flatten)]
     pub run: RunOptions,
+    /// Archive bounds.
+    #[command(flatten)]
+    pub limits: super::limits::LimitArgs,
 }
 
 /// The run options a sweep passes on.
@@ -176,6 +179,7 @@ pub fn run(a: Args) -> anyhow::Result<()> {
         .map(|p| parse_axis(p))
         .collect::<anyhow::Result<_>>()?;
     let points = samples(&axes, a.monte_carlo, a.seed)?;
+    a.limits.apply();
     if let Some(d) = &a.out_dir {
         std::fs::create_dir_all(d)?;
     }

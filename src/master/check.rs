@@ -241,6 +241,9 @@ pub fn check_value(w: &Wiring, r: VarRef, value: Value) -> std::result::Result<V
         ));
     }
     match (sv.kind, value) {
+        (_, Value::Real(x)) if !x.is_finite() => {
+            Err(format!("{name}: the value {x} is not a finite number"))
+        }
         (VarKind::Real, Value::Real(x)) => Ok(Value::Real(x)),
         (VarKind::Real, Value::Integer(i)) => Ok(Value::Real(i as f64)),
         (VarKind::Integer | VarKind::Enumeration, Value::Integer(i)) => Ok(Value::Integer(i)),

@@ -89,6 +89,11 @@ fn run_inner(
     })?;
     let h = pick(opts.step_s, w.ssp.settings.step_size_s, first.step_size_s)
         .unwrap_or((stop - t0) / 500.0);
+    if !(t0.is_finite() && stop.is_finite()) {
+        return Err(MasterError::Setting(format!(
+            "the start and stop times must be finite numbers (start {t0} s, stop {stop} s)"
+        )));
+    }
     if !(stop > t0 && h > 0.0 && h.is_finite()) {
         return Err(MasterError::Setting(format!(
             "need stop time > start time and a positive step (start {t0} s, stop {stop} s, step {h} s)"
@@ -215,8 +220,12 @@ fn on_discard(sim: &mut Simulation<'_>, c: usize, t_s: f64) -> Result<Option<Str
 }
 
 fn accept(sim: &mut Simulation<'_>, sink: &mut dyn RowSink, t_s: f64) -> Result<Option<String>> {
+    sim.finite.check(sim.w, &sim.ports.values, t_s)?;
     sim.summary.steps += 1;
     sink.row(t_s, sim.fill_row())?;
+    if super::interrupt::requested() {
+        return Ok(Some(super::interrupt::STOP_REASON.into()));
+    }
     Ok(sim.stop_reached())
 }
 

@@ -191,6 +191,7 @@ fn causality(path: &Path, name: &str, c: Option<&str>) -> Result<Causality> {
 
 /// Parses the text of a `modelDescription.xml`; `path` names it in errors.
 pub fn parse(text: &str, path: &Path) -> Result<ModelDescription> {
+    super::xml::check_depth(text, path)?;
     let raw: RawMd = quick_xml::de::from_str(text).map_err(|e| bad(path, e.to_string()))?;
     let fmi_version = raw
         .fmi_version

@@ -139,6 +139,18 @@ pub enum MasterError {
         /// Why.
         reason: String,
     },
+    /// An FMU returned a non-finite output with fmi2OK, and the run is strict.
+    #[error("{component}: output {variable} is {value} at t = {time_s} s, returned with fmi2OK (--strict)")]
+    NonFinite {
+        /// The component (instance) name.
+        component: String,
+        /// The output.
+        variable: String,
+        /// Simulation time.
+        time_s: f64,
+        /// The value (NaN or an infinity).
+        value: f64,
+    },
     /// A bad command-line or API setting.
     #[error("{0}")]
     Setting(String),

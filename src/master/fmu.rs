@@ -1,93 +1,139 @@
-//! Opening an `.fmu`: unzip into a private temporary directory (removed when the [`Fmu`] is
-//! dropped), read `modelDescription.xml`, and bind `binaries/linux64/<id>.so`.
+//! Opening an `.fmu`: read `modelDescription.xml` from the archive, unpack only it, this
+//! platform's binary and `resources/` into a private temporary directory (removed when the
+//! [`Fmu`] is dropped), and, unless only its description is wanted, bind
+//! `binaries/linux64/<id>.so`.
 
+use super::archive::Archive;
 use super::description::{self, ModelDescription};
 use super::error::{MasterError, Result};
 use super::library::Library;
-use std::io::Read;
+use super::tempdirs::TempTree;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 /// The platform directory of this build.
 pub const PLATFORM: &str = "linux64";
 
-/// An unpacked, loaded FMU. Instances hold an [`Arc`] to it.
+/// An unpacked FMU, loaded unless it was opened with [`Load::DescriptionOnly`]. Instances
+/// hold an [`Arc`] to it.
 pub struct Fmu {
     /// The `.fmu` file.
     pub path: PathBuf,
     /// Its model description.
     pub description: ModelDescription,
-    /// The bound functions.
-    pub library: Library,
+    /// The bound functions (`None`: opened for its description only, no FMU code run).
+    pub library: Option<Library>,
     /// The `resources/` directory as a `file://` URI.
     pub resource_uri: String,
     // Dropped last: the library must be unloaded before its file is removed.
-    _dir: tempfile::TempDir,
+    _dir: TempTree,
 }
 
-fn zip_error(path: &Path, e: impl std::fmt::Display) -> MasterError {
-    MasterError::CorruptZip {
-        path: path.to_path_buf(),
-        reason: e.to_string(),
-    }
+/// How far [`Fmu::open`] goes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Load {
+    /// Check that the binary is there, but do not load it: no FMU code runs.
+    DescriptionOnly,
+    /// Load the library and resolve its functions (its constructors run).
+    Binary,
 }
 
-/// Reads one archive entry's text (used for `modelDescription.xml` by `inspect`).
-pub fn read_model_description(path: &Path) -> Result<ModelDescription> {
-    let file = std::fs::File::open(path).map_err(|e| MasterError::io(path, e))?;
-    let mut zip = zip::ZipArchive::new(file).map_err(|e| zip_error(path, e))?;
+/// Whether `s` is a C identifier, as FMI 2.0 requires of `modelIdentifier` (it names the
+/// library file and prefixes its functions).
+pub fn is_c_identifier(s: &str) -> bool {
+    let mut chars = s.chars();
+    chars
+        .next()
+        .is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
+        && chars.all(|c| c.is_ascii_alphanumeric() || c == '_')
+}
+
+fn description_of(zip: &mut Archive, path: &Path) -> Result<ModelDescription> {
     let md_path = path.join("modelDescription.xml");
-    let mut text = String::new();
-    zip.by_name("modelDescription.xml")
-        .map_err(|_| MasterError::MalformedXml {
+    let text = zip
+        .read_text("modelDescription.xml", &md_path)?
+        .ok_or_else(|| MasterError::MalformedXml {
             path: md_path.clone(),
             reason: "the archive has no modelDescription.xml".into(),
-        })?
-        .read_to_string(&mut text)
-        .map_err(|e| zip_error(path, e))?;
-    description::parse(&text, &md_path)
+        })?;
+    let md = description::parse(&text, &md_path)?;
+    if !is_c_identifier(&md.model_identifier) {
+        return Err(MasterError::MalformedXml {
+            path: md_path,
+            reason: format!(
+                "modelIdentifier `{}` is not a C identifier (FMI 2.0, section 2.2.1)",
+                md.model_identifier
+            ),
+        });
+    }
+    Ok(md)
+}
+
+/// Reads the model description of the FMU at `path` without unpacking it (`inspect`).
+pub fn read_model_description(path: &Path) -> Result<ModelDescription> {
+    description_of(&mut Archive::open(path)?, path)
+}
+
+fn no_binary(zip: &Archive, path: &Path, rel: String) -> MasterError {
+    let mut found: Vec<String> = zip
+        .names()
+        .iter()
+        .filter_map(|n| n.strip_prefix("binaries/")?.split('/').next())
+        .filter(|p| !p.is_empty())
+        .map(str::to_string)
+        .collect();
+    found.sort();
+    found.dedup();
+    let found = if found.is_empty() {
+        " (it has no binaries/ at all)".to_string()
+    } else {
+        format!(" (it has binaries for: {})", found.join(", "))
+    };
+    MasterError::NoBinary {
+        path: path.to_path_buf(),
+        expected: rel,
+        found,
+    }
 }
 
 impl Fmu {
     /// Unpacks and loads the FMU at `path`.
     pub fn open(path: &Path) -> Result<Arc<Self>> {
-        let file = std::fs::File::open(path).map_err(|e| MasterError::io(path, e))?;
-        let mut zip = zip::ZipArchive::new(file).map_err(|e| zip_error(path, e))?;
-        let dir = tempfile::Builder::new()
-            .prefix("arcc-fmu-")
-            .tempdir()
-            .map_err(|e| MasterError::io(std::env::temp_dir(), e))?;
-        zip.extract(dir.path()).map_err(|e| zip_error(path, e))?;
-        let md_file = dir.path().join("modelDescription.xml");
-        let md_name = path.join("modelDescription.xml");
-        let text = std::fs::read_to_string(&md_file).map_err(|_| MasterError::MalformedXml {
-            path: md_name.clone(),
-            reason: "the archive has no readable modelDescription.xml".into(),
-        })?;
-        let md = description::parse(&text, &md_name)?;
+        Self::open_with(path, Load::Binary)
+    }
+
+    /// Unpacks the FMU at `path` and, with [`Load::Binary`], loads it.
+    pub fn open_with(path: &Path, load: Load) -> Result<Arc<Self>> {
+        let mut zip = Archive::open(path)?;
+        let md = description_of(&mut zip, path)?;
         let rel = format!("binaries/{PLATFORM}/{}.so", md.model_identifier);
+        if !zip.has(&rel) {
+            return Err(no_binary(&zip, path, rel));
+        }
+        let dir = TempTree::new("arcc-fmu-")?;
+        zip.unpack(dir.path(), |n| {
+            n == "modelDescription.xml" || n == rel || n.starts_with("resources/")
+        })?;
         let so = dir.path().join(&rel);
-        if !so.is_file() {
-            let mut found: Vec<String> = std::fs::read_dir(dir.path().join("binaries"))
-                .map(|d| {
-                    d.filter_map(|e| e.ok())
-                        .map(|e| e.file_name().to_string_lossy().into_owned())
-                        .collect()
-                })
-                .unwrap_or_default();
-            found.sort();
-            let found = if found.is_empty() {
-                " (it has no binaries/ at all)".to_string()
-            } else {
-                format!(" (it has binaries for: {})", found.join(", "))
-            };
-            return Err(MasterError::NoBinary {
+        let inside = std::fs::canonicalize(&so)
+            .ok()
+            .zip(std::fs::canonicalize(dir.path()).ok())
+            .is_some_and(|(so, d)| so.starts_with(d));
+        if !inside || !so.is_file() {
+            return Err(MasterError::Unsupported {
                 path: path.to_path_buf(),
-                expected: rel,
-                found,
+                reason: format!("{rel} does not resolve to a file inside the unpacked archive"),
             });
         }
-        let library = Library::load(&so, path, &rel, md.can_get_and_set_fmu_state)?;
+        let library = match load {
+            Load::Binary => Some(Library::load(
+                &so,
+                path,
+                &rel,
+                md.can_get_and_set_fmu_state,
+            )?),
+            Load::DescriptionOnly => None,
+        };
         let resource_uri = format!("file://{}/resources", dir.path().display());
         Ok(Arc::new(Self {
             path: path.to_path_buf(),

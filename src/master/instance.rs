@@ -56,6 +56,12 @@ impl Instance {
     /// fmi2Instantiate (co-simulation, not visible, logging off). `echo_from` selects which
     /// FMU log messages go to stderr.
     pub fn new(fmu: Arc<Fmu>, name: &str, echo_from: fmi2Status) -> Result<Self> {
+        let Some(lib) = fmu.library.as_ref() else {
+            return Err(MasterError::Setting(format!(
+                "{}: opened for its description only, so it cannot be instantiated",
+                fmu.path.display()
+            )));
+        };
         let env = LogEnv::new(echo_from);
         let callbacks = Box::new(env.callbacks());
         let cname = CString::new(name)
@@ -65,7 +71,7 @@ impl Instance {
         // SAFETY: every pointer is valid for the call; the callback table and the environment
         // live in the Instance, as long as the FMU instance (FMI 2.0 lets it keep them).
         let component = unsafe {
-            (fmu.library.instantiate)(
+            (lib.instantiate)(
                 cname.as_ptr(),
                 fmi2CoSimulation,
                 guid.as_ptr(),
@@ -100,6 +106,15 @@ impl Instance {
             errored: false,
             time_s: 0.0,
         })
+    }
+
+    /// The bound functions; [`Instance::new`] refuses an FMU without them.
+    #[inline(always)]
+    fn lib(&self) -> &super::library::Library {
+        match self.fmu.library.as_ref() {
+            Some(l) => l,
+            None => unreachable!("Instance::new refuses an FMU whose library is not loaded"),
+        }
     }
 
     /// Turns a status into a result: Discard is an [`Outcome`], Error and Fatal are errors.
@@ -168,7 +183,7 @@ impl Instance {
     ) -> Result<()> {
         // SAFETY: a live instance; plain values.
         let s = unsafe {
-            (self.fmu.library.setup_experiment)(
+            (self.lib().setup_experiment)(
                 self.component,
                 tolerance.is_some() as fmi2Boolean,
                 tolerance.unwrap_or(0.0),
@@ -183,21 +198,21 @@ impl Instance {
     /// fmi2EnterInitializationMode.
     pub fn enter_initialization_mode(&mut self) -> Result<()> {
         // SAFETY: a live instance.
-        let s = unsafe { (self.fmu.library.enter_initialization_mode)(self.component) };
+        let s = unsafe { (self.lib().enter_initialization_mode)(self.component) };
         self.strict("fmi2EnterInitializationMode", s)
     }
 
     /// fmi2ExitInitializationMode.
     pub fn exit_initialization_mode(&mut self) -> Result<()> {
         // SAFETY: a live instance.
-        let s = unsafe { (self.fmu.library.exit_initialization_mode)(self.component) };
+        let s = unsafe { (self.lib().exit_initialization_mode)(self.component) };
         self.strict("fmi2ExitInitializationMode", s)
     }
 
     /// fmi2Terminate.
     pub fn terminate(&mut self) -> Result<()> {
         // SAFETY: a live instance.
-        let s = unsafe { (self.fmu.library.terminate)(self.component) };
+        let s = unsafe { (self.lib().terminate)(self.component) };
         self.strict("fmi2Terminate", s)
     }
 
@@ -210,7 +225,7 @@ impl Instance {
         }
         // SAFETY: both slices have vr.len() elements.
         let s = unsafe {
-            (self.fmu.library.get_real)(self.component, vr.as_ptr(), vr.len(), out.as_mut_ptr())
+            (self.lib().get_real)(self.component, vr.as_ptr(), vr.len(), out.as_mut_ptr())
         };
         self.strict("fmi2GetReal", s)
     }
@@ -223,7 +238,7 @@ impl Instance {
         }
         // SAFETY: both slices have vr.len() elements.
         let s = unsafe {
-            (self.fmu.library.set_real)(self.component, vr.as_ptr(), vr.len(), values.as_ptr())
+            (self.lib().set_real)(self.component, vr.as_ptr(), vr.len(), values.as_ptr())
         };
         self.strict("fmi2SetReal", s)
     }
@@ -235,7 +250,7 @@ impl Instance {
         }
         // SAFETY: both slices have vr.len() elements.
         let s = unsafe {
-            (self.fmu.library.get_integer)(self.component, vr.as_ptr(), vr.len(), out.as_mut_ptr())
+            (self.lib().get_integer)(self.component, vr.as_ptr(), vr.len(), out.as_mut_ptr())
         };
         self.strict("fmi2GetInteger", s)
     }
@@ -247,7 +262,7 @@ impl Instance {
         }
         // SAFETY: both slices have vr.len() elements.
         let s = unsafe {
-            (self.fmu.library.set_integer)(self.component, vr.as_ptr(), vr.len(), values.as_ptr())
+            (self.lib().set_integer)(self.component, vr.as_ptr(), vr.len(), values.as_ptr())
         };
         self.strict("fmi2SetInteger", s)
     }
@@ -259,7 +274,7 @@ impl Instance {
         }
         // SAFETY: both slices have vr.len() elements.
         let s = unsafe {
-            (self.fmu.library.get_boolean)(self.component, vr.as_ptr(), vr.len(), out.as_mut_ptr())
+            (self.lib().get_boolean)(self.component, vr.as_ptr(), vr.len(), out.as_mut_ptr())
         };
         self.strict("fmi2GetBoolean", s)
     }
@@ -271,7 +286,7 @@ impl Instance {
         }
         // SAFETY: both slices have vr.len() elements.
         let s = unsafe {
-            (self.fmu.library.set_boolean)(self.component, vr.as_ptr(), vr.len(), values.as_ptr())
+            (self.lib().set_boolean)(self.component, vr.as_ptr(), vr.len(), values.as_ptr())
         };
         self.strict("fmi2SetBoolean", s)
     }
@@ -281,7 +296,7 @@ impl Instance {
     pub fn do_step(&mut self, t_s: f64, h_s: f64) -> Result<Outcome> {
         self.time_s = t_s;
         // SAFETY: a live instance.
-        let s = unsafe { (self.fmu.library.do_step)(self.component, t_s, h_s, fmi2True) };
+        let s = unsafe { (self.lib().do_step)(self.component, t_s, h_s, fmi2True) };
         self.check("fmi2DoStep", s)
     }
 
@@ -289,9 +304,7 @@ impl Instance {
     pub fn terminated(&mut self) -> bool {
         let mut b: fmi2Boolean = fmi2False;
         // SAFETY: a live instance; `b` is a valid out pointer.
-        let s = unsafe {
-            (self.fmu.library.get_boolean_status)(self.component, fmi2Terminated, &mut b)
-        };
+        let s = unsafe { (self.lib().get_boolean_status)(self.component, fmi2Terminated, &mut b) };
         s == fmi2OK && b != fmi2False
     }
 
@@ -300,20 +313,19 @@ impl Instance {
     pub fn last_successful_time(&mut self) -> Option<f64> {
         let mut t: fmi2Real = f64::NAN;
         // SAFETY: a live instance; `t` is a valid out pointer.
-        let s = unsafe {
-            (self.fmu.library.get_real_status)(self.component, fmi2LastSuccessfulTime, &mut t)
-        };
+        let s =
+            unsafe { (self.lib().get_real_status)(self.component, fmi2LastSuccessfulTime, &mut t) };
         (s == fmi2OK && t.is_finite()).then_some(t)
     }
 
     /// True when the instance can save and restore its state.
     pub fn can_save_state(&self) -> bool {
-        self.fmu.description.can_get_and_set_fmu_state && self.fmu.library.get_fmu_state.is_some()
+        self.fmu.description.can_get_and_set_fmu_state && self.lib().get_fmu_state.is_some()
     }
 
     /// fmi2GetFMUstate into `slot` (reusing a previous state there).
     pub(crate) fn save_state(&mut self, slot: &mut fmi2FMUstate) -> Result<()> {
-        let Some(f) = self.fmu.library.get_fmu_state else {
+        let Some(f) = self.lib().get_fmu_state else {
             return Err(MasterError::Setting(format!(
                 "{} cannot save its state",
                 self.name
@@ -326,7 +338,7 @@ impl Instance {
 
     /// fmi2SetFMUstate.
     pub(crate) fn restore_state(&mut self, state: fmi2FMUstate) -> Result<()> {
-        let Some(f) = self.fmu.library.set_fmu_state else {
+        let Some(f) = self.lib().set_fmu_state else {
             return Err(MasterError::Setting(format!(
                 "{} cannot restore its state",
                 self.name
@@ -342,7 +354,7 @@ impl Instance {
         if slot.is_null() || self.fatal {
             return;
         }
-        if let Some(f) = self.fmu.library.free_fmu_state {
+        if let Some(f) = self.lib().free_fmu_state {
             // SAFETY: `slot` holds a state of this instance.
             unsafe { f(self.component, slot) };
         }
@@ -368,6 +380,6 @@ impl Drop for Instance {
             return;
         }
         // SAFETY: a live instance, freed once.
-        unsafe { (self.fmu.library.free_instance)(self.component) };
+        unsafe { (self.lib().free_instance)(self.component) };
     }
 }

@@ -7,15 +7,19 @@
 //! [`check`]s), [`graph`] (Tarjan SCCs and the evaluation order), [`simulation`] (the
 //! algorithms), [`results`] (CSV) and [`plot`].
 
+pub mod archive;
 pub mod attributes;
 pub mod check;
 pub mod control;
 pub mod description;
 pub mod error;
+pub mod finite;
 pub mod fmu;
 pub mod graph;
 pub mod instance;
+pub mod interrupt;
 pub mod library;
+pub mod limits;
 pub mod logger;
 pub mod loops;
 pub mod options;
@@ -28,6 +32,7 @@ pub mod ssp;
 pub mod ssv;
 pub mod stop;
 pub mod system;
+pub mod tempdirs;
 pub mod xml;
 
 pub use control::run;

@@ -69,6 +69,8 @@ pub struct Options {
     pub coupling_iterations: usize,
     /// Agreement of the coupling iteration, relative.
     pub coupling_tolerance: f64,
+    /// A non-finite output returned with fmi2OK ends the run (otherwise: a warning).
+    pub strict: bool,
 }
 
 impl Default for Options {
@@ -93,6 +95,7 @@ impl Default for Options {
             max_halvings: 12,
             coupling_iterations: 0,
             coupling_tolerance: 1e-12,
+            strict: false,
         }
     }
 }

@@ -61,6 +61,7 @@ pub struct Simulation<'w> {
     pub(crate) summary: Summary,
     pub(crate) row: Vec<f64>,
     initialized: bool,
+    pub(crate) finite: super::finite::FiniteCheck,
 }
 
 impl<'w> Simulation<'w> {
@@ -126,6 +127,7 @@ impl<'w> Simulation<'w> {
                 })
                 .collect(),
             row: vec![0.0; record.len()],
+            finite: super::finite::FiniteCheck::new(w, &ports, opts.strict),
             ports,
             inst,
             fmu_time: opts.profile.then(|| vec![Duration::ZERO; n]),

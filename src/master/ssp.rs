@@ -6,10 +6,13 @@
 //! becomes component `sub.g`, and connections through system connectors become direct
 //! component-to-component connections, their linear transformations composed.
 
+use super::archive::Archive;
 use super::description::{DefaultExperiment, UnitDefinition, VarKind};
 use super::error::{MasterError, Result};
+use super::limits;
 use super::ssv;
 pub use super::ssv::split_system_name;
+use super::tempdirs::TempTree;
 use super::xml::{self, Element};
 use std::path::{Path, PathBuf};
 
@@ -113,7 +116,7 @@ pub struct System {
     pub default_experiment: DefaultExperiment,
     /// The master's annotation.
     pub settings: MasterSettings,
-    _unpacked: Option<tempfile::TempDir>,
+    _unpacked: Option<TempTree>,
 }
 
 pub(crate) fn bad(path: &Path, reason: impl Into<String>) -> MasterError {
@@ -126,12 +129,13 @@ pub(crate) fn bad(path: &Path, reason: impl Into<String>) -> MasterError {
 fn num(path: &Path, el: &Element, attr: &str) -> Result<Option<f64>> {
     match el.attr(attr) {
         None => Ok(None),
-        Some(s) => s.trim().parse().map(Some).map_err(|_| {
-            bad(
+        Some(s) => match s.trim().parse::<f64>() {
+            Ok(v) if v.is_finite() => Ok(Some(v)),
+            _ => Err(bad(
                 path,
-                format!("<{}> {attr} = `{s}` is not a number", el.name),
-            )
-        }),
+                format!("<{}> {attr} = `{s}` is not a finite number", el.name),
+            )),
+        },
     }
 }
 
@@ -174,7 +178,25 @@ pub(crate) fn resolve(dir: &Path, source: &str) -> PathBuf {
 }
 
 pub(crate) fn read_text(path: &Path) -> Result<String> {
-    std::fs::read_to_string(path).map_err(|e| MasterError::io(path, e))
+    limits::read_text(path)
+}
+
+/// Refuses a component of an `.ssp` whose source resolves outside the unpacked archive.
+fn inside_archive(system: &System, dir: &Path, ssp: &Path) -> Result<()> {
+    let root = std::fs::canonicalize(dir).map_err(|e| MasterError::io(dir, e))?;
+    for c in &system.components {
+        let inside = std::fs::canonicalize(&c.source).is_ok_and(|p| p.starts_with(&root));
+        if !inside && c.source.exists() {
+            return Err(MasterError::System {
+                path: ssp.to_path_buf(),
+                reason: format!(
+                    "component `{}`: its source is outside the archive, which is refused",
+                    c.name
+                ),
+            });
+        }
+    }
+    Ok(())
 }
 
 /// The system of one FMU alone: the component is named by the file's stem, nothing is
@@ -223,20 +245,9 @@ pub fn read(path: &Path) -> Result<System> {
         .extension()
         .is_some_and(|e| e.eq_ignore_ascii_case("ssp"));
     let (ssd, dir, unpacked) = if is_archive {
-        let file = std::fs::File::open(path).map_err(|e| MasterError::io(path, e))?;
-        let mut zip = zip::ZipArchive::new(file).map_err(|e| MasterError::CorruptZip {
-            path: path.to_path_buf(),
-            reason: e.to_string(),
-        })?;
-        let tmp = tempfile::Builder::new()
-            .prefix("arcc-ssp-")
-            .tempdir()
-            .map_err(|e| MasterError::io(std::env::temp_dir(), e))?;
-        zip.extract(tmp.path())
-            .map_err(|e| MasterError::CorruptZip {
-                path: path.to_path_buf(),
-                reason: e.to_string(),
-            })?;
+        let mut zip = Archive::open(path)?;
+        let tmp = TempTree::new("arcc-ssp-")?;
+        zip.unpack(tmp.path(), |_| true)?;
         (
             tmp.path().join("SystemStructure.ssd"),
             tmp.path().to_path_buf(),
@@ -251,18 +262,16 @@ pub fn read(path: &Path) -> Result<System> {
     } else {
         ssd.clone()
     };
-    let text = std::fs::read_to_string(&ssd).map_err(|e| {
-        if is_archive && e.kind() == std::io::ErrorKind::NotFound {
-            bad(&shown, "the archive has no SystemStructure.ssd")
-        } else if e.kind() == std::io::ErrorKind::InvalidData {
-            bad(
-                &shown,
-                "not a UTF-8 text file: a system is an .ssd (XML) or an .ssp archive; \
-                 an .fmu runs alone when its name ends in .fmu",
-            )
-        } else {
-            MasterError::io(&ssd, e)
-        }
+    if is_archive && !ssd.exists() {
+        return Err(bad(&shown, "the archive has no SystemStructure.ssd"));
+    }
+    let text = limits::read_text(&ssd).map_err(|e| match e {
+        MasterError::MalformedXml { .. } => bad(
+            &shown,
+            "not a UTF-8 text file: a system is an .ssd (XML) or an .ssp archive; \
+             an .fmu runs alone when its name ends in .fmu",
+        ),
+        e => e,
     })?;
     let root = xml::parse(&text, &shown)?;
     if root.name != "SystemStructureDescription" {
@@ -279,7 +288,10 @@ pub fn read(path: &Path) -> Result<System> {
         .ok_or_else(|| bad(&shown, "no <System> element"))?;
     let mut system = System::empty(path, sys.attr("name").unwrap_or(""));
     let mut raw = Vec::new();
-    read_system(&mut system, &mut raw, sys, "", &dir, &shown)?;
+    read_system(&mut system, &mut raw, sys, "", 1, &dir, &shown)?;
+    if is_archive {
+        inside_archive(&system, &dir, path)?;
+    }
     system.connections = flatten(&shown, &raw)?;
     if let Some(units) = root.child("Units") {
         for u in units.children_named("Unit") {
@@ -370,9 +382,19 @@ fn read_system(
     raw: &mut Vec<RawConnection>,
     sys: &Element,
     scope: &str,
+    depth: usize,
     dir: &Path,
     shown: &Path,
 ) -> Result<()> {
+    if depth > limits::MAX_SYSTEM_DEPTH {
+        return Err(bad(
+            shown,
+            format!(
+                "system `{scope}`: systems nested deeper than {} levels, the limit",
+                limits::MAX_SYSTEM_DEPTH
+            ),
+        ));
+    }
     let elements = sys
         .child("Elements")
         .map(|e| e.children.as_slice())
@@ -384,7 +406,7 @@ fn read_system(
             "System" => {
                 let name = required(shown, el, "name")?;
                 subsystems.push(name.to_string());
-                read_system(system, raw, el, &join(scope, name), dir, shown)?;
+                read_system(system, raw, el, &join(scope, name), depth + 1, dir, shown)?;
                 continue;
             }
             _ => continue,

@@ -4,7 +4,7 @@
 use super::check;
 use super::description::{Causality, VarKind};
 use super::error::{MasterError, Result};
-use super::fmu::Fmu;
+use super::fmu::{Fmu, Load};
 use super::ssp::{self, Value};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -58,10 +58,30 @@ pub struct Wiring {
     pub warnings: Vec<String>,
 }
 
+/// An error opening component `name`'s FMU, with the component named when the error does
+/// not say it (a missing file names only the path).
+fn named(name: &str, e: MasterError) -> MasterError {
+    match e {
+        MasterError::Io { path, cause } if cause.kind() == std::io::ErrorKind::NotFound => {
+            MasterError::System {
+                path,
+                reason: format!("component `{name}`: its FMU file does not exist"),
+            }
+        }
+        e => e,
+    }
+}
+
 impl Wiring {
     /// Reads the system at `path`, opens its FMUs and checks it. `sets` are extra
     /// `component.variable=value` assignments applied after the file's bindings.
     pub fn load(path: &Path, sets: &[String]) -> Result<Self> {
+        Self::load_with(path, sets, Load::Binary)
+    }
+
+    /// As [`Wiring::load`], with the FMUs opened as far as `load` says: with
+    /// [`Load::DescriptionOnly`] no FMU code runs (`arcc check` without `--load`).
+    pub fn load_with(path: &Path, sets: &[String], load: Load) -> Result<Self> {
         let ssp = ssp::read(path)?;
         let mut components = Vec::new();
         for c in &ssp.components {
@@ -73,7 +93,7 @@ impl Wiring {
             }
             components.push(Component {
                 name: c.name.clone(),
-                fmu: Fmu::open(&c.source)?,
+                fmu: Fmu::open_with(&c.source, load).map_err(|e| named(&c.name, e))?,
             });
         }
         let warnings = components

@@ -1,8 +1,12 @@
 //! A small element tree read with quick-xml, by local name: SSP files may spell their
 //! namespace prefixes any way (`ssd:`, `ssc:`, a default namespace), so prefixes are dropped
 //! and `xmlns` declarations ignored.
+//!
+//! Nothing here recurses: the reader keeps its own stack, refused beyond
+//! [`MAX_XML_DEPTH`] before it grows, and an [`Element`] is dropped with a loop.
 
 use super::error::{MasterError, Result};
+use super::limits::MAX_XML_DEPTH;
 use quick_xml::events::{BytesStart, Event};
 use std::path::Path;
 
@@ -51,6 +55,37 @@ fn element(e: &BytesStart<'_>, path: &Path) -> Result<Element> {
     })
 }
 
+fn too_deep(path: &Path, pos: u64) -> MasterError {
+    MasterError::MalformedXml {
+        path: path.to_path_buf(),
+        reason: format!(
+            "at byte {pos}: elements nested deeper than {MAX_XML_DEPTH} levels, the limit"
+        ),
+    }
+}
+
+/// Refuses `text` if its elements nest deeper than [`MAX_XML_DEPTH`] (a scan with no tree
+/// built, before a reader that recurses, such as serde's, sees it). Syntax errors are left
+/// to that reader.
+pub fn check_depth(text: &str, path: &Path) -> Result<()> {
+    let mut reader = quick_xml::Reader::from_str(text);
+    let mut depth = 0usize;
+    loop {
+        let pos = reader.buffer_position();
+        match reader.read_event() {
+            Ok(Event::Start(_)) => {
+                depth += 1;
+                if depth > MAX_XML_DEPTH {
+                    return Err(too_deep(path, pos));
+                }
+            }
+            Ok(Event::End(_)) => depth = depth.saturating_sub(1),
+            Ok(Event::Eof) | Err(_) => return Ok(()),
+            Ok(_) => {}
+        }
+    }
+}
+
 /// Parses `text`; `path` names the file in errors.
 pub fn parse(text: &str, path: &Path) -> Result<Element> {
     let bad = |reason: String| MasterError::MalformedXml {
@@ -63,7 +98,12 @@ pub fn parse(text: &str, path: &Path) -> Result<Element> {
         let pos = reader.buffer_position();
         match reader.read_event() {
             Err(e) => return Err(bad(format!("at byte {pos}: {e}"))),
-            Ok(Event::Start(e)) => stack.push(element(&e, path)?),
+            Ok(Event::Start(e)) => {
+                if stack.len() >= MAX_XML_DEPTH {
+                    return Err(too_deep(path, pos));
+                }
+                stack.push(element(&e, path)?)
+            }
             Ok(Event::Empty(e)) => {
                 let el = element(&e, path)?;
                 match stack.last_mut() {
@@ -81,11 +121,21 @@ pub fn parse(text: &str, path: &Path) -> Result<Element> {
                 }
             }
             Ok(Event::Eof) => {
-                return Err(bad(
-                    "unexpected end of file (no root element or an unclosed element)".into(),
-                ))
+                return Err(bad(format!(
+                    "at byte {pos}: unexpected end of file (no root element or an unclosed element)"
+                )))
             }
             Ok(_) => {}
+        }
+    }
+}
+
+impl Drop for Element {
+    /// Drops the subtree with a loop, so that no depth of nesting can overflow the stack.
+    fn drop(&mut self) {
+        let mut pending = std::mem::take(&mut self.children);
+        while let Some(mut el) = pending.pop() {
+            pending.append(&mut el.children);
         }
     }
 }
