@@ -155,8 +155,9 @@ pub fn run(a: Args) -> anyhow::Result<()> {
     // A run that wrote no row leaves `--out` as it was (no header-only file, and an earlier
     // file of that name is not touched); otherwise the rows are renamed into place.
     let closed = csv.close();
-    let summary = match (result, closed) {
-        (Ok(s), Ok(_)) => s,
+    let (summary, rows) = match (result, closed) {
+        (Ok(s), Ok(Closed::Kept { rows })) => (s, rows),
+        (Ok(s), Ok(Closed::Discarded)) => (s, 0),
         (Ok(_), Err(e)) => return Err(e.into()),
         (Err(e), Ok(Closed::Discarded)) => {
             anyhow::bail!("{e}\n(no results were written; {shown} was not touched)")
@@ -183,5 +184,10 @@ pub fn run(a: Args) -> anyhow::Result<()> {
             eprintln!("plot in {}", a.plot_out.display());
         }
     }
+    anyhow::ensure!(
+        !crate::master::interrupt::requested(),
+        "{}: the {rows} rows written are in {shown}",
+        crate::master::interrupt::STOP_REASON
+    );
     Ok(())
 }

@@ -120,9 +120,35 @@ impl Archive {
         limits::utf8(bytes, shown).map(Some)
     }
 
+    fn too_big(path: &Path, max: u64) -> MasterError {
+        refused(
+            path,
+            format!(
+                "its members would unpack to more than {} MiB, the limit \
+                 (raise it with --max-unpacked-mib)",
+                max >> 20
+            ),
+        )
+    }
+
     /// Unpacks into `dir` every member whose name `wanted` accepts, within the size limit.
     pub fn unpack(&mut self, dir: &Path, wanted: impl Fn(&str) -> bool) -> Result<()> {
         let max = archive_limits().max_unpacked_bytes;
+        // What the headers declare is checked first, so that an honest bomb is refused
+        // before a byte is written; what is written is counted too, for a lying one.
+        let mut declared = 0u64;
+        for i in 0..self.zip.len() {
+            let f = self
+                .zip
+                .by_index_raw(i)
+                .map_err(|e| corrupt(&self.path, e))?;
+            if f.name().is_ok_and(|n| wanted(&n)) {
+                declared = declared.saturating_add(f.size());
+            }
+        }
+        if declared.saturating_add(self.unpacked_bytes) > max {
+            return Err(Self::too_big(&self.path, max));
+        }
         for i in 0..self.zip.len() {
             let mut f = self.zip.by_index(i).map_err(|e| corrupt(&self.path, e))?;
             let name = f.name().map_err(|e| corrupt(&self.path, e))?.into_owned();
@@ -160,14 +186,7 @@ impl Archive {
                 }
                 self.unpacked_bytes += n as u64;
                 if self.unpacked_bytes > max {
-                    return Err(refused(
-                        &self.path,
-                        format!(
-                            "unpacking `{name}` exceeds the limit of {} MiB unpacked \
-                             (raise it with --max-unpacked-mib)",
-                            max >> 20
-                        ),
-                    ));
+                    return Err(Self::too_big(&self.path, max));
                 }
                 file.write_all(&buf[..n])
                     .map_err(|e| MasterError::io(&out, e))?;

@@ -11,6 +11,7 @@ pub mod archive;
 pub mod attributes;
 pub mod check;
 pub mod control;
+pub mod csv;
 pub mod description;
 pub mod error;
 pub mod finite;
