@@ -1,0 +1,316 @@
+//! Hostile archives (issue 14): a zip bomb, aliased central-directory entries, too many
+//! entries, a `modelIdentifier` that leaves the archive, an `.ssp` component outside the
+//! archive, and the temporary directories (0700, removed even when read-only). The archives
+//! are written byte by byte here, small on disk.
+
+mod master_support;
+
+use arcc::master::fmu::{Fmu, Load};
+use arcc::master::tempdirs::TempTree;
+use master_support::*;
+use std::os::unix::fs::PermissionsExt;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+/// One member of a hand-written zip: name, method (0 stored, 8 deflate), the bytes as
+/// stored, the uncompressed size its headers declare, and its CRC-32.
+struct Member<'a>(&'a str, u16, &'a [u8], u32, u32);
+
+/// CRC-32 (IEEE, reflected), bit by bit: small inputs only.
+fn crc32(data: &[u8]) -> u32 {
+    let mut c = !0u32;
+    for &b in data {
+        c ^= u32::from(b);
+        for _ in 0..8 {
+            c = if c & 1 != 0 {
+                (c >> 1) ^ 0xEDB8_8320
+            } else {
+                c >> 1
+            };
+        }
+    }
+    !c
+}
+
+/// A stored member with its true size and CRC.
+fn stored<'a>(name: &'a str, data: &'a [u8]) -> Member<'a> {
+    Member(name, 0, data, data.len() as u32, crc32(data))
+}
+
+fn u16le(v: &mut Vec<u8>, x: u16) {
+    v.extend_from_slice(&x.to_le_bytes());
+}
+fn u32le(v: &mut Vec<u8>, x: u32) {
+    v.extend_from_slice(&x.to_le_bytes());
+}
+
+/// A zip of `members`, then `aliases` extra central-directory entries (name, index of the
+/// member whose local header they point to).
+fn write_zip(path: &Path, members: &[Member<'_>], aliases: &[(String, usize)]) {
+    let mut z = Vec::new();
+    let mut offsets = Vec::new();
+    for Member(name, method, data, size, crc) in members {
+        offsets.push(z.len() as u32);
+        u32le(&mut z, 0x0403_4b50);
+        for x in [20, 0, *method, 0, 0x21] {
+            u16le(&mut z, x);
+        }
+        for x in [*crc, data.len() as u32, *size] {
+            u32le(&mut z, x);
+        }
+        u16le(&mut z, name.len() as u16);
+        u16le(&mut z, 0);
+        z.extend_from_slice(name.as_bytes());
+        z.extend_from_slice(data);
+    }
+    let cd_start = z.len() as u32;
+    let entries: Vec<(&str, usize)> = (0..members.len())
+        .map(|i| (members[i].0, i))
+        .chain(aliases.iter().map(|(n, i)| (n.as_str(), *i)))
+        .collect();
+    for (name, i) in &entries {
+        let Member(_, method, data, size, crc) = &members[*i];
+        u32le(&mut z, 0x0201_4b50);
+        for x in [0x031e, 20, 0, *method, 0, 0x21] {
+            u16le(&mut z, x);
+        }
+        for x in [*crc, data.len() as u32, *size] {
+            u32le(&mut z, x);
+        }
+        for x in [name.len() as u16, 0, 0, 0, 0] {
+            u16le(&mut z, x);
+        }
+        u32le(&mut z, 0o100644 << 16);
+        u32le(&mut z, offsets[*i]);
+        z.extend_from_slice(name.as_bytes());
+    }
+    let cd_len = z.len() as u32 - cd_start;
+    u32le(&mut z, 0x0605_4b50);
+    for x in [0, 0, entries.len() as u16, entries.len() as u16] {
+        u16le(&mut z, x);
+    }
+    u32le(&mut z, cd_len);
+    u32le(&mut z, cd_start);
+    u16le(&mut z, 0);
+    std::fs::write(path, z).unwrap();
+}
+
+/// A deflate stream (one fixed-Huffman block) of a zero byte followed by `pairs` copies of
+/// 258 bytes at distance 1 (RFC 1951, 3.2.6): `1 + 258 pairs` zeros in 13 bits per pair.
+fn deflate_zeros(pairs: usize) -> Vec<u8> {
+    let (mut out, mut acc, mut n) = (Vec::new(), 0u64, 0u32);
+    let mut put = |code: u32, len: u32, lsb_first: bool| {
+        for k in 0..len {
+            let bit = if lsb_first {
+                code >> k
+            } else {
+                code >> (len - 1 - k)
+            } & 1;
+            acc |= u64::from(bit) << n;
+            n += 1;
+            if n == 8 {
+                out.push(acc as u8);
+                (acc, n) = (0, 0);
+            }
+        }
+    };
+    put(1, 1, true); // BFINAL
+    put(1, 2, true); // BTYPE 01: fixed Huffman codes
+    put(0x30, 8, false); // literal 0
+    for _ in 0..pairs {
+        put(0b1100_0101, 8, false); // length symbol 285: 258
+        put(0, 5, false); // distance symbol 0: 1
+    }
+    put(0, 7, false); // end of block
+    if n > 0 {
+        out.push(acc as u8);
+    }
+    out
+}
+
+/// The members of the test FMU `mt_gain` (its description and library, stored).
+fn gain_members() -> (String, Vec<u8>) {
+    (xml("mt_gain"), library("mt_gain"))
+}
+
+fn arcc(args: &[&str], tmp: &Path) -> std::process::Output {
+    std::process::Command::new(env!("CARGO_BIN_EXE_arcc"))
+        .args(args)
+        .env("TMPDIR", tmp)
+        .output()
+        .unwrap()
+}
+
+fn tmp_dir(d: &Path) -> PathBuf {
+    let t = d.join("tmp");
+    std::fs::create_dir_all(&t).unwrap();
+    t
+}
+
+#[test]
+fn resource_a_zip_bomb_is_refused_within_a_second_before_anything_is_written() {
+    let d = scratch("archive_bomb");
+    let (md, so) = gain_members();
+    // 1.5 GiB of zeros in about 9.6 MB is too slow to write here; the headers declare it,
+    // and the 13-bit pairs below decompress to 2 MiB for the check of what is written.
+    let bomb = deflate_zeros(8_200);
+    let crc = crc32(&vec![0u8; 1 + 258 * 8_200]);
+    let honest = d.join("honest.fmu");
+    write_zip(
+        &honest,
+        &[
+            stored("modelDescription.xml", md.as_bytes()),
+            stored("binaries/linux64/mt_gain.so", &so),
+            Member("resources/zeros.bin", 8, &bomb, 1_610_612_736, crc),
+        ],
+        &[],
+    );
+    let t = Instant::now();
+    let e = Fmu::open_with(&honest, Load::DescriptionOnly)
+        .err()
+        .unwrap()
+        .to_string();
+    assert!(t.elapsed().as_secs_f64() < 1.0);
+    assert!(
+        e.contains(
+            "would unpack to more than 1024 MiB, the limit (raise it with --max-unpacked-mib)"
+        ),
+        "{e}"
+    );
+    // A lying header (1 KB declared for 2 MiB): the zip reader stops at the declared size,
+    // and the master counts what it writes as well (here with the limit lowered to 1 MiB).
+    let lying = d.join("lying.fmu");
+    write_zip(
+        &lying,
+        &[
+            stored("modelDescription.xml", md.as_bytes()),
+            stored("binaries/linux64/mt_gain.so", &so),
+            Member("resources/zeros.bin", 8, &bomb, 1024, crc),
+        ],
+        &[],
+    );
+    let tmp = tmp_dir(&d);
+    let out = arcc(&["inspect", lying.to_str().unwrap()], &tmp);
+    assert!(out.status.success(), "inspect reads the description only");
+    let ssd = write_ssd(&d, &[Comp("g", lying.clone(), &[])], &[], 1.0, 0.1);
+    let out = arcc(
+        &["check", ssd.to_str().unwrap(), "--max-unpacked-mib", "1"],
+        &tmp,
+    );
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success());
+    assert!(err.contains("lying.fmu: corrupted or not a zip archive: File is larger than its declared uncompressed size"), "{err}");
+    assert_eq!(
+        std::fs::read_dir(&tmp).unwrap().count(),
+        0,
+        "temp dirs left"
+    );
+}
+
+#[test]
+fn resource_aliased_entries_and_too_many_entries_are_refused() {
+    let d = scratch("archive_alias");
+    let (md, so) = gain_members();
+    let p = d.join("alias.fmu");
+    let aliases: Vec<(String, usize)> = (0..1000).map(|k| (format!("resources/a{k}"), 1)).collect();
+    write_zip(
+        &p,
+        &[
+            stored("modelDescription.xml", md.as_bytes()),
+            stored("binaries/linux64/mt_gain.so", &so),
+        ],
+        &aliases,
+    );
+    let t = Instant::now();
+    let e = Fmu::open_with(&p, Load::DescriptionOnly)
+        .err()
+        .unwrap()
+        .to_string();
+    assert!(t.elapsed().as_secs_f64() < 1.0);
+    assert!(
+        e.contains("overlap in the archive (aliased entries are refused)"),
+        "{e}"
+    );
+    let tmp = tmp_dir(&d);
+    let ssd = write_ssd(&d, &[Comp("g", fmu("mt_gain"), &[])], &[], 1.0, 0.1);
+    let out = arcc(
+        &["check", ssd.to_str().unwrap(), "--max-archive-entries", "1"],
+        &tmp,
+    );
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("more than the limit of 1 (raise it with --max-archive-entries)"),
+        "{err}"
+    );
+    assert_eq!(
+        std::fs::read_dir(&tmp).unwrap().count(),
+        0,
+        "temp dirs left"
+    );
+}
+
+#[test]
+fn code_a_model_identifier_outside_the_archive_is_refused_and_check_loads_nothing() {
+    let d = scratch("archive_identifier");
+    let (md, so) = gain_members();
+    let evil = md.replace(
+        "modelIdentifier=\"mt_gain\"",
+        "modelIdentifier=\"../../outside/evil\"",
+    );
+    assert_ne!(evil, md);
+    let p = d.join("evil.fmu");
+    arcc::packaging::write_fmu(&p, "mt_gain", evil.as_bytes(), &so, None).unwrap();
+    let e = Fmu::open(&p).err().unwrap().to_string();
+    assert!(
+        e.contains("modelIdentifier `../../outside/evil` is not a C identifier"),
+        "{e}"
+    );
+    // Description only: no library handle, so no FMU code ran.
+    let f = Fmu::open_with(&fmu("mt_gain"), Load::DescriptionOnly).unwrap();
+    assert!(f.library.is_none());
+    let tmp = tmp_dir(&d);
+    let ssd = write_chain_ssd(&d, 0.1);
+    let out = arcc(&["check", ssd.to_str().unwrap()], &tmp);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let out = arcc(&["check", "--load", ssd.to_str().unwrap()], &tmp);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let help = arcc(&["check", "--help"], &tmp);
+    assert!(String::from_utf8_lossy(&help.stdout).contains("This runs FMU code"));
+}
+
+#[test]
+fn code_an_ssp_component_outside_the_archive_is_refused() {
+    let d = scratch("archive_ssp_outside");
+    let ssd = write_ssd(&d, &[Comp("g", fmu("mt_gain"), &[])], &[], 1.0, 0.1);
+    let text = std::fs::read(&ssd).unwrap();
+    let p = d.join("outside.ssp");
+    write_zip(&p, &[stored("SystemStructure.ssd", &text)], &[]);
+    let e = arcc::master::ssp::read(&p).err().unwrap().to_string();
+    assert!(
+        e.contains("component `g`: its source is outside the archive, which is refused"),
+        "{e}"
+    );
+}
+
+#[test]
+fn temp_dirs_are_0700_and_removed_even_with_read_only_directories() {
+    let t = TempTree::new("arcc-test-").unwrap();
+    let path = t.path().to_path_buf();
+    let mode = |p: &Path| std::fs::metadata(p).unwrap().permissions().mode() & 0o777;
+    assert_eq!(mode(&path), 0o700);
+    assert_eq!(mode(path.parent().unwrap()), 0o700);
+    let ro = path.join("ro");
+    std::fs::create_dir(&ro).unwrap();
+    std::fs::write(ro.join("f"), "x").unwrap();
+    std::fs::set_permissions(&ro, std::fs::Permissions::from_mode(0o500)).unwrap();
+    drop(t);
+    assert!(!path.exists());
+}
