@@ -1,6 +1,7 @@
 //! `arcc sweep SYSTEM`: N independent runs in parallel (rayon) over a parameter grid or a
 //! Monte Carlo sample; one CSV per run and a summary table (one row per run).
 
+use crate::master::interrupt;
 use crate::master::results::{Csv, NoRows, RowSink, Table};
 use crate::master::{self, Wiring};
 use rayon::prelude::*;
@@ -210,6 +211,7 @@ pub fn run(a: Args) -> anyhow::Result<()> {
                 .collect();
             let values: Vec<String> = p.iter().map(|v| format!("{v:?}")).collect();
             let outcome = (|| -> anyhow::Result<String> {
+                anyhow::ensure!(!interrupt::requested(), interrupt::STOP_REASON);
                 let w = Wiring::load(&a.system, &sets)?;
                 let mut table = Table::default();
                 let summary = match &a.out_dir {
@@ -275,6 +277,12 @@ pub fn run(a: Args) -> anyhow::Result<()> {
     crate::outfile::write(&a.summary, text.as_bytes())
         .map_err(|e| anyhow::anyhow!("{}: {e}", a.summary.display()))?;
     eprintln!("{} runs; summary in {}", points.len(), a.summary.display());
+    anyhow::ensure!(
+        !interrupt::requested(),
+        "{}: the runs not done are marked so in {}",
+        interrupt::STOP_REASON,
+        a.summary.display()
+    );
     Ok(())
 }
 

@@ -1,5 +1,5 @@
 //! Opening an `.fmu`: read `modelDescription.xml` from the archive, unpack only it, this
-//! platform's binary and `resources/` into a private temporary directory (removed when the
+//! platform's binaries (`binaries/linux64/`) and `resources/` into a private temporary directory (removed when the
 //! [`Fmu`] is dropped), and, unless only its description is wanted, bind
 //! `binaries/linux64/<id>.so`.
 
@@ -111,8 +111,10 @@ impl Fmu {
             return Err(no_binary(&zip, path, rel));
         }
         let dir = TempTree::new("arcc-fmu-")?;
+        // All of this platform's binaries: a library may load others beside it ($ORIGIN).
+        let binaries = format!("binaries/{PLATFORM}/");
         zip.unpack(dir.path(), |n| {
-            n == "modelDescription.xml" || n == rel || n.starts_with("resources/")
+            n == "modelDescription.xml" || n.starts_with(&binaries) || n.starts_with("resources/")
         })?;
         let so = dir.path().join(&rel);
         let inside = std::fs::canonicalize(&so)
