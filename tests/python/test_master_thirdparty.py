@@ -164,3 +164,40 @@ def test_val_jacobi_matches_libcosim(tmp_path):
         # counts time in integer nanoseconds).
         np.testing.assert_allclose(col, theirs[:, k], rtol=1e-9, atol=1e-9 * scale, err_msg=name)
     assert ours["body.altitude_m"][-1] > 1.0
+
+
+PY_NAN = '''
+from pythonfmu import Fmi2Causality, Fmi2Slave, Real
+
+
+class PyNan(Fmi2Slave):
+    author = "arcc-cosim tests"
+    description = "y = 1 until t = 0.5 s, then NaN, always with fmi2OK"
+
+    def __init__(self, **kwargs):
+        super().__init__(**kwargs)
+        self.y = 1.0
+        self.register_variable(Real("y", causality=Fmi2Causality.output))
+
+    def do_step(self, current_time, step_size):
+        if current_time + step_size > 0.5:
+            self.y = float("nan")
+        return True
+'''
+
+
+def test_nan_output_with_fmi2ok_is_a_warning_or_with_strict_an_error(tmp_path):
+    """Issue 14: a NaN returned with fmi2OK is reported once, naming the FMU and the variable;
+    --strict ends the run there, keeping the rows before it."""
+    fmu = build_pythonfmu(tmp_path, "PyNan", PY_NAN)
+    ssd = write_ssd(tmp_path, [("src", fmu)], [], stop=1.0, step=0.1)
+    out = tmp_path / "nan.csv"
+    p = run_arcc("run", ssd, "--out", out, env=python_env())
+    assert p.stderr.count("warning: src: output y is NaN at t = 0.6") == 1, p.stderr
+    assert len(read_csv(out)) == 11
+    strict = tmp_path / "strict.csv"
+    p = run_arcc("run", ssd, "--out", strict, "--strict", env=python_env(), check=False)
+    assert p.returncode != 0
+    assert "src: output y is NaN at t = 0.6" in p.stderr and "returned with fmi2OK (--strict)" in p.stderr, p.stderr
+    assert "the 6 rows up to the failure are in" in p.stderr, p.stderr
+    assert len(read_csv(strict)) == 6
