@@ -74,3 +74,33 @@ fn signal_sigint_mid_run_keeps_a_readable_csv_and_no_temp_dir() {
 fn signal_sigterm_mid_run_keeps_a_readable_csv_and_no_temp_dir() {
     interrupt_mid_run("TERM");
 }
+
+#[test]
+fn signal_a_run_sweeps_the_temp_dirs_of_killed_runs_and_nothing_else() {
+    use std::os::unix::fs::PermissionsExt;
+    let d = scratch("signal_stale");
+    let tmp = d.join("tmp");
+    // No process has this id (above Linux's largest pid_max, 2^22).
+    let stale = tmp.join("arcc-run-999999999-abcdef");
+    let ro = stale.join("arcc-fmu-x").join("ro");
+    std::fs::create_dir_all(&ro).unwrap();
+    std::fs::set_permissions(&ro, std::fs::Permissions::from_mode(0o500)).unwrap();
+    let live = tmp.join(format!("arcc-run-{}-abcdef", std::process::id()));
+    let other = tmp.join("arcc-other-999999999");
+    std::fs::create_dir_all(&live).unwrap();
+    std::fs::create_dir_all(&other).unwrap();
+    let ssd = write_chain_ssd(&d, 0.1);
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_arcc"))
+        .args(["check", ssd.to_str().unwrap()])
+        .env("TMPDIR", &tmp)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(!stale.exists());
+    assert!(live.exists() && other.exists());
+    assert_eq!(std::fs::read_dir(&tmp).unwrap().count(), 2);
+}

@@ -4,6 +4,7 @@
 
 use crate::master::fmu::Load;
 use crate::master::graph::{self, Block};
+use crate::master::instance::Instance;
 use crate::master::Wiring;
 use std::fmt::Write as _;
 use std::path::PathBuf;
@@ -24,8 +25,9 @@ pub struct Args {
     /// Print one JSON object.
     #[arg(long)]
     pub json: bool,
-    /// Also load each FMU's binary and resolve its functions. This runs FMU code (the
-    /// library's constructors); without it, check reads the archives' model descriptions only.
+    /// Also load each FMU's binary, resolve its functions, and instantiate and free each
+    /// component once (which checks the GUID). This runs FMU code; without it, check reads
+    /// the archives' model descriptions only.
     #[arg(long)]
     pub load: bool,
     /// Archive bounds.
@@ -49,6 +51,15 @@ fn body(a: Args, o: &mut String) -> anyhow::Result<()> {
         Load::DescriptionOnly
     };
     let w = Wiring::load_with(&a.system, &a.sets, load)?;
+    if a.load {
+        for c in &w.components {
+            drop(Instance::new(
+                c.fmu.clone(),
+                &c.name,
+                crate::fmi2::ffi::fmi2Warning,
+            )?);
+        }
+    }
     let plan = graph::plan(&w);
     let gs: Vec<String> = plan
         .gauss_seidel

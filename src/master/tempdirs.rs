@@ -21,6 +21,7 @@ pub fn run_dir() -> Result<PathBuf> {
         return Ok(p.clone());
     }
     let tmp = std::env::temp_dir();
+    sweep_stale(&tmp);
     let dir = tempfile::Builder::new()
         .prefix(&format!("arcc-run-{}-", std::process::id()))
         .permissions(Permissions::from_mode(0o700))
@@ -29,6 +30,34 @@ pub fn run_dir() -> Result<PathBuf> {
         .keep();
     *guard = Some(dir.clone());
     Ok(dir)
+}
+
+/// Removes the parents `arcc-run-<pid>-*` in `tmp` left by runs that were killed (SIGKILL, a
+/// crash): those whose process no longer exists (no `/proc/<pid>`) and that belong to this
+/// user. Nothing else is touched.
+pub fn sweep_stale(tmp: &Path) {
+    use std::os::unix::fs::MetadataExt;
+    let Ok(entries) = std::fs::read_dir(tmp) else {
+        return;
+    };
+    let uid = std::fs::metadata("/proc/self").map(|m| m.uid()).ok();
+    for e in entries.flatten() {
+        let name = e.file_name().to_string_lossy().into_owned();
+        let Some(pid) = name
+            .strip_prefix("arcc-run-")
+            .and_then(|r| r.split('-').next())
+            .and_then(|p| p.parse::<u32>().ok())
+        else {
+            continue;
+        };
+        let Ok(meta) = std::fs::symlink_metadata(e.path()) else {
+            continue;
+        };
+        let ours = meta.is_dir() && Some(meta.uid()) == uid;
+        if ours && !Path::new(&format!("/proc/{pid}")).exists() {
+            remove_tree(&e.path());
+        }
+    }
 }
 
 /// Removes the per-run parent directory and everything in it, if it was created.
