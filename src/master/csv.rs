@@ -29,7 +29,8 @@ pub struct Csv {
     path: PathBuf,
     out: Option<Sink>,
     pending: Vec<u8>,
-    pending_rows: usize,
+    /// Where each pending row ends in `pending`.
+    pending_ends: Vec<usize>,
     written_bytes: u64,
     rows: usize,
     last_flush: Instant,
@@ -63,7 +64,7 @@ impl Csv {
             path: path.to_path_buf(),
             out: Some(sink),
             pending: Vec::with_capacity(64 * 1024),
-            pending_rows: 0,
+            pending_ends: Vec::new(),
             written_bytes: 0,
             rows: 0,
             last_flush: now,
@@ -99,28 +100,33 @@ impl Csv {
         flushed.map(|()| closed)
     }
 
-    /// Writes the pending rows. On a failed write the file is cut back to the rows written
-    /// before, which stay counted, and the pending rows are dropped.
+    /// Writes the pending rows. On a failed write the file is cut back to the last whole row
+    /// that reached it, the rows up to there stay counted, and the rest are dropped.
     fn flush_pending(&mut self) -> Result<()> {
         self.last_flush = Instant::now();
         if self.pending.is_empty() {
             return Ok(());
         }
+        let mut done = 0;
         let r = match self.out.as_mut() {
-            Some(Sink::File(f)) => f.write_all(&self.pending).and_then(|()| f.flush()),
-            Some(Sink::Stdout(s)) => s.write_all(&self.pending).and_then(|()| s.flush()),
+            Some(Sink::File(f)) => write_counted(f, &self.pending, &mut done),
+            Some(Sink::Stdout(s)) => write_counted(s, &self.pending, &mut done),
             None => Ok(()),
         };
-        let n = self.pending.len() as u64;
+        let ends = std::mem::take(&mut self.pending_ends);
         self.pending.clear();
-        let rows = std::mem::take(&mut self.pending_rows);
         match r {
             Ok(()) => {
-                self.written_bytes += n;
-                self.rows += rows;
+                self.written_bytes += done as u64;
+                self.rows += ends.len();
                 Ok(())
             }
             Err(e) => {
+                // The header is pending alone before the first row, and is whole or lost.
+                let whole = ends.iter().take_while(|&&end| end <= done).count();
+                let kept = if whole > 0 { ends[whole - 1] } else { 0 };
+                self.written_bytes += kept as u64;
+                self.rows += whole;
                 if let Some(Sink::File(f)) = self.out.as_mut() {
                     let _ = f.truncate(self.written_bytes);
                 }
@@ -137,6 +143,19 @@ impl Csv {
             }
         }
     }
+}
+
+/// Writes `buf` to `w`, counting in `done` the bytes that were written even if it fails.
+fn write_counted(w: &mut impl Write, buf: &[u8], done: &mut usize) -> std::io::Result<()> {
+    while *done < buf.len() {
+        match w.write(&buf[*done..]) {
+            Ok(0) => return Err(std::io::ErrorKind::WriteZero.into()),
+            Ok(n) => *done += n,
+            Err(e) if e.kind() == std::io::ErrorKind::Interrupted => {}
+            Err(e) => return Err(e),
+        }
+    }
+    w.flush()
 }
 
 impl Drop for Csv {
@@ -167,7 +186,7 @@ impl RowSink for Csv {
         }
         self.line.push('\n');
         self.pending.extend_from_slice(self.line.as_bytes());
-        self.pending_rows += 1;
+        self.pending_ends.push(self.pending.len());
         let now = Instant::now();
         let slow_step = now - self.last_row >= FLUSH_EVERY;
         self.last_row = now;
