@@ -135,7 +135,7 @@ impl Csv {
                     std::io::Error::new(
                         e.kind(),
                         format!(
-                            "{e} (the file was cut back to its last whole row, row {})",
+                            "{e} (the file was cut back to its last whole row; {} rows kept)",
                             self.rows
                         ),
                     ),

@@ -3,7 +3,7 @@
 //! Jacobi coupling, algebraic-loop solving, variable steps and rollback.
 //!
 //! The pieces, in the order a run uses them: [`fmu`] (unzip, [`description`], [`library`]),
-//! [`instance`] (safe calls), [`ssp`] and [`ssv`] (the system file), [`system`] (resolution and
+//! [`instance`] (safe calls), [`ssp`] and [`ssv`] (the system file; nested systems flattened in `flatten.rs`), [`system`] (resolution and
 //! [`check`]s), [`graph`] (Tarjan SCCs and the evaluation order), [`simulation`] (the
 //! algorithms), [`results`] (CSV) and [`plot`].
 
@@ -15,6 +15,7 @@ pub mod csv;
 pub mod description;
 pub mod error;
 pub mod finite;
+mod flatten;
 pub mod fmu;
 pub mod graph;
 pub mod instance;
