@@ -314,3 +314,39 @@ fn temp_dirs_are_0700_and_removed_even_with_read_only_directories() {
     drop(t);
     assert!(!path.exists());
 }
+
+/// An FMU of `mt_gain` whose library is a symbolic link `mt_gain.so -> target`, beside
+/// `mt_gain.so.1`.
+fn fmu_with_link(p: &Path, link: &str, target: &str) {
+    let (md, so) = gain_members();
+    let mut z = zip::ZipWriter::new(std::fs::File::create(p).unwrap());
+    let o = zip::write::SimpleFileOptions::default();
+    z.start_file("modelDescription.xml", o).unwrap();
+    std::io::Write::write_all(&mut z, md.as_bytes()).unwrap();
+    z.start_file("binaries/linux64/mt_gain.so.1", o).unwrap();
+    std::io::Write::write_all(&mut z, &so).unwrap();
+    z.add_symlink(link, target, o).unwrap();
+    z.finish().unwrap();
+}
+
+#[test]
+fn code_a_library_linked_to_its_sibling_loads_and_a_link_elsewhere_is_refused() {
+    let d = scratch("archive_links");
+    let good = d.join("good.fmu");
+    fmu_with_link(&good, "binaries/linux64/mt_gain.so", "mt_gain.so.1");
+    let f = Fmu::open(&good).unwrap();
+    assert!(f.library.is_some());
+    drop(f);
+    let bad = d.join("bad.fmu");
+    fmu_with_link(&bad, "binaries/linux64/mt_gain.so", "/etc/passwd");
+    let e = Fmu::open_with(&bad, Load::DescriptionOnly)
+        .err()
+        .unwrap()
+        .to_string();
+    assert!(
+        e.contains(
+            "is a symbolic link to `/etc/passwd`: only links to a file beside them are unpacked"
+        ),
+        "{e}"
+    );
+}

@@ -2,10 +2,11 @@
 //! bounds of [`super::limits`], with every header checked before a byte is written.
 //!
 //! Refused, before anything is unpacked: more entries than the limit, a name that is absolute
-//! or leaves the directory (`../x`), a symbolic link, and central-directory entries whose data
-//! overlap (several entries aliasing one, the classic zip bomb). While unpacking, the bytes
-//! actually written are counted (the sizes the headers declare are not trusted) and the total
-//! is capped.
+//! or leaves the directory (`../x`), and central-directory entries whose data overlap (several
+//! entries aliasing one, the classic zip bomb). While unpacking, the bytes actually written are
+//! counted (the sizes the headers declare are not trusted) and the total is capped. A symbolic
+//! link is unpacked only if it names a sibling (`libfoo.so -> libfoo.so.1`: no `/`, not `.`
+//! or `..`), and only after every file, so that nothing is written through it.
 
 use super::error::{MasterError, Result};
 use super::limits::{self, archive_limits};
@@ -59,12 +60,6 @@ impl Archive {
                 return Err(refused(
                     path,
                     format!("entry `{name}` would be unpacked outside the archive's directory"),
-                ));
-            }
-            if f.is_symlink() {
-                return Err(refused(
-                    path,
-                    format!("entry `{name}` is a symbolic link, which is refused"),
                 ));
             }
             // A local header is at least 30 bytes, followed by the compressed data.
@@ -149,6 +144,7 @@ impl Archive {
         if declared.saturating_add(self.unpacked_bytes) > max {
             return Err(Self::too_big(&self.path, max));
         }
+        let mut links = Vec::new();
         for i in 0..self.zip.len() {
             let mut f = self.zip.by_index(i).map_err(|e| corrupt(&self.path, e))?;
             let name = f.name().map_err(|e| corrupt(&self.path, e))?.into_owned();
@@ -159,6 +155,26 @@ impl Archive {
                 continue; // refused by `open`
             };
             let out = dir.join(rel);
+            if f.is_symlink() {
+                let target = limits::read_capped(&mut f, &self.path, 255)?;
+                let target = String::from_utf8(target).unwrap_or_default();
+                let sibling = !target.is_empty()
+                    && !target.contains('/')
+                    && target != "."
+                    && target != ".."
+                    && !target.contains('\0');
+                if !sibling {
+                    return Err(refused(
+                        &self.path,
+                        format!(
+                            "entry `{name}` is a symbolic link to `{target}`: only links to a \
+                             file beside them are unpacked"
+                        ),
+                    ));
+                }
+                links.push((target, out));
+                continue;
+            }
             if f.is_dir() {
                 std::fs::create_dir_all(&out).map_err(|e| MasterError::io(&out, e))?;
                 continue;
@@ -191,6 +207,12 @@ impl Archive {
                 file.write_all(&buf[..n])
                     .map_err(|e| MasterError::io(&out, e))?;
             }
+        }
+        for (target, out) in links {
+            if let Some(parent) = out.parent() {
+                std::fs::create_dir_all(parent).map_err(|e| MasterError::io(parent, e))?;
+            }
+            std::os::unix::fs::symlink(&target, &out).map_err(|e| MasterError::io(&out, e))?;
         }
         Ok(())
     }
