@@ -79,7 +79,7 @@ pub fn check_regular(path: &Path) -> Result<()> {
     }
 }
 
-/// Reads at most `max` bytes from `r`; more is an error naming `path` (`what` says which limit).
+/// Reads at most `max` bytes from `r`; more is an error naming `path`.
 pub fn read_capped(mut r: impl Read, path: &Path, max: u64) -> Result<Vec<u8>> {
     let mut buf = Vec::new();
     r.by_ref()
