@@ -71,6 +71,12 @@ pub struct Args {
     /// Print the summary as one JSON object.
     #[arg(long)]
     pub json: bool,
+    /// A NaN or infinite output returned with fmi2OK ends the run (default: a warning).
+    #[arg(long)]
+    pub strict: bool,
+    /// Archive bounds.
+    #[command(flatten)]
+    pub limits: super::limits::LimitArgs,
 }
 
 impl Args {
@@ -97,6 +103,7 @@ impl Args {
             coupling_iterations: self.iterate,
             profile: true,
             progress: !self.json,
+            strict: self.strict,
             ..Options::default()
         })
     }
@@ -120,6 +127,7 @@ pub fn run(a: Args) -> anyhow::Result<()> {
         crate::outfile::destination(&a.plot_out)
             .map_err(|e| anyhow::anyhow!("--plot-out {}: {e}", a.plot_out.display()))?;
     }
+    a.limits.apply();
     let wiring = Wiring::load(&a.system, &a.sets)?;
     for w in &wiring.warnings {
         eprintln!("warning: {w}");
@@ -147,8 +155,9 @@ pub fn run(a: Args) -> anyhow::Result<()> {
     // A run that wrote no row leaves `--out` as it was (no header-only file, and an earlier
     // file of that name is not touched); otherwise the rows are renamed into place.
     let closed = csv.close();
-    let summary = match (result, closed) {
-        (Ok(s), Ok(_)) => s,
+    let (summary, rows) = match (result, closed) {
+        (Ok(s), Ok(Closed::Kept { rows })) => (s, rows),
+        (Ok(s), Ok(Closed::Discarded)) => (s, 0),
         (Ok(_), Err(e)) => return Err(e.into()),
         (Err(e), Ok(Closed::Discarded)) => {
             anyhow::bail!("{e}\n(no results were written; {shown} was not touched)")
@@ -175,5 +184,10 @@ pub fn run(a: Args) -> anyhow::Result<()> {
             eprintln!("plot in {}", a.plot_out.display());
         }
     }
+    anyhow::ensure!(
+        !crate::master::interrupt::requested(),
+        "{}: the {rows} rows written are in {shown}",
+        crate::master::interrupt::STOP_REASON
+    );
     Ok(())
 }

@@ -3,19 +3,25 @@
 //! Jacobi coupling, algebraic-loop solving, variable steps and rollback.
 //!
 //! The pieces, in the order a run uses them: [`fmu`] (unzip, [`description`], [`library`]),
-//! [`instance`] (safe calls), [`ssp`] and [`ssv`] (the system file), [`system`] (resolution and
+//! [`instance`] (safe calls), [`ssp`] and [`ssv`] (the system file; nested systems flattened in `flatten.rs`), [`system`] (resolution and
 //! [`check`]s), [`graph`] (Tarjan SCCs and the evaluation order), [`simulation`] (the
 //! algorithms), [`results`] (CSV) and [`plot`].
 
+pub mod archive;
 pub mod attributes;
 pub mod check;
 pub mod control;
+pub mod csv;
 pub mod description;
 pub mod error;
+pub mod finite;
+mod flatten;
 pub mod fmu;
 pub mod graph;
 pub mod instance;
+pub mod interrupt;
 pub mod library;
+pub mod limits;
 pub mod logger;
 pub mod loops;
 pub mod options;
@@ -28,6 +34,7 @@ pub mod ssp;
 pub mod ssv;
 pub mod stop;
 pub mod system;
+pub mod tempdirs;
 pub mod xml;
 
 pub use control::run;
