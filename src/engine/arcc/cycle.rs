@@ -161,14 +161,7 @@ pub fn ejector(
     // Upper bound of the air flow: what the duct can pass beside the struts at all (sonic
     // air in the whole passage), and what the lip can see.
     let passage = d.params.strut_passage_area_m2();
-    let sonic = super::gas::Flow {
-        gas: d.air_at_1.gas,
-        t_k: d.air_t0_k,
-        p_pa: p0,
-        v_m_s: 0.0,
-        mass_flow_kg_s: 1.0,
-    }
-    .sonic()?;
+    let sonic = super::gas::Flow::at_rest(d.air_at_1.gas, d.air_t0_k, p0, 1.0).sonic()?;
     let choke_kg_s = passage / sonic.area_m2();
     let (mut upper, mut cap) = (choke_kg_s, EjectorConstraint::StrutChoke);
     let started_capture = inlet.started.map(|s| s.flow.mass_flow_kg_s);

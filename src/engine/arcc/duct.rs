@@ -134,12 +134,7 @@ pub fn solve(
     let p0_2 = (air_p0_pa - strut_drag / passage).max(0.5 * air_p0_pa);
     let air_2 = at_area(d.air_at_1.gas, d.air_t0_k, p0_2, air_kg_s, passage, branch)?;
     // Ejector: A_p(p3) + A_s(p3) = A on the air's branch.
-    let air_rest = Flow {
-        t_k: d.air_t0_k,
-        p_pa: p0_2,
-        v_m_s: 0.0,
-        ..air_2
-    };
+    let air_rest = Flow::at_rest(air_2.gas, d.air_t0_k, p0_2, air_2.mass_flow_kg_s);
     let sonic = air_rest.sonic()?;
     // A pressure a stream cannot reach isentropically (above its stagnation pressure, or so low
     // that its temperature leaves the species data) needs an unbounded area.

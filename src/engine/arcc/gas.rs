@@ -191,6 +191,18 @@ impl Flow {
         Ok((t0, p0))
     }
 
+    /// The stagnation state of a stream of `gas`: at rest at (T0, p0), mass flow
+    /// `mass_flow_kg_s` (the start of every isentrope of that stream).
+    pub fn at_rest(gas: Gas, t0_k: f64, p0_pa: f64, mass_flow_kg_s: f64) -> Flow {
+        Flow {
+            gas,
+            t_k: t0_k,
+            p_pa: p0_pa,
+            v_m_s: 0.0,
+            mass_flow_kg_s,
+        }
+    }
+
     /// A stream of `gas` at rest at (T0, p0) with mass flow `mass_flow_kg_s`, brought
     /// isentropically to the static pressure `p_pa` (below p0).
     pub fn from_stagnation(
@@ -200,25 +212,13 @@ impl Flow {
         mass_flow_kg_s: f64,
         p_pa: f64,
     ) -> Result<Flow, ArccError> {
-        Flow {
-            gas,
-            t_k: t0_k,
-            p_pa: p0_pa,
-            v_m_s: 0.0,
-            mass_flow_kg_s,
-        }
-        .isentropic_to(p_pa)
+        Flow::at_rest(gas, t0_k, p0_pa, mass_flow_kg_s).isentropic_to(p_pa)
     }
 
     /// The isentropic sonic state of this stream (the throat of its stream tube).
     pub fn sonic(&self) -> Result<Flow, ArccError> {
         let (t0, p0) = self.stagnation()?;
-        let rest = Flow {
-            t_k: t0,
-            p_pa: p0,
-            v_m_s: 0.0,
-            ..*self
-        };
+        let rest = Flow::at_rest(self.gas, t0, p0, self.mass_flow_kg_s);
         // M(p) is monotonic along the isentrope: bracket between the p0/p of γ = 1.1 and 1.7.
         let g = self.gas.at(t0, p0).gamma;
         let guess = p0 * (2.0 / (g + 1.0)).powf(g / (g - 1.0));
@@ -255,13 +255,7 @@ pub fn at_area(
     area_m2: f64,
     branch: Branch,
 ) -> Result<Flow, ArccError> {
-    let rest = Flow {
-        gas,
-        t_k: t0_k,
-        p_pa: p0_pa,
-        v_m_s: 0.0,
-        mass_flow_kg_s,
-    };
+    let rest = Flow::at_rest(gas, t0_k, p0_pa, mass_flow_kg_s);
     let sonic = rest.sonic()?;
     if sonic.area_m2() > area_m2 {
         return Err(ArccError::Choked {

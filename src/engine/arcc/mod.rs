@@ -20,72 +20,24 @@
 pub mod control_volume;
 pub mod cycle;
 pub mod duct;
+mod error;
 pub mod gas;
 pub mod inlet;
 pub mod nozzle;
 mod outputs;
 pub mod params;
 pub mod primary;
+mod rocket_phase;
 
+pub use error::ArccError;
 pub use outputs::{ArccOutputs, Station};
 pub use params::ArccParams;
 
 use crate::constants::G0_M_S2;
 use crate::engine::OperatingPhase;
-use crate::thermo::{EquilibriumState, ThermoError};
+use crate::thermo::EquilibriumState;
 use gas::Gas;
 use serde::{Deserialize, Serialize};
-
-/// What can go wrong in an evaluation. Choking is a physical state that the closures use,
-/// not a failure: it reaches the caller only when no phase closes.
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-pub enum ArccError {
-    /// A parameter or input outside its range.
-    #[error(transparent)]
-    Invalid(#[from] crate::validation::InvalidValue),
-    /// The thermochemistry failed.
-    #[error("{what}: {source}")]
-    Thermo {
-        /// Where.
-        what: &'static str,
-        /// The cause.
-        source: ThermoError,
-    },
-    /// A compressible-flow relation was asked outside its range.
-    #[error("gas dynamics: {0}")]
-    Gasdyn(#[from] crate::gasdynamics::GasdynError),
-    /// A root-find did not converge or was not bracketed.
-    #[error("root finder: {0}")]
-    Root(#[from] crate::numerics::RootError),
-    /// An iteration did not converge.
-    #[error("{what} did not converge")]
-    NotConverged {
-        /// Which iteration.
-        what: &'static str,
-    },
-    /// A state no isentrope reaches.
-    #[error("{what}")]
-    Unreachable {
-        /// What was asked.
-        what: &'static str,
-    },
-    /// A stream tube narrower than its sonic area (aerodynamic choking).
-    #[error("{station} is choked: sonic area {sonic_area_m2} m2 > {area_m2} m2")]
-    Choked {
-        /// Where.
-        station: &'static str,
-        /// The stream's sonic area.
-        sonic_area_m2: f64,
-        /// The area it has.
-        area_m2: f64,
-    },
-    /// The burner's heat and mass exceed what the constant-area duct passes.
-    #[error("thermal choking (margin {margin})")]
-    ThermalChoke {
-        /// (I − I*)/I < 0.
-        margin: f64,
-    },
-}
 
 /// Which constraint set the air flow (or the fuel) of the closed cycle.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -311,52 +263,6 @@ impl ArccEngine {
             stations,
         })
     }
-
-    /// The pure-rocket phase: the exhaust fills the duct and the ramp (total area ratio
-    /// A_e/A*, shifting equilibrium from the table), F = Cf,vac pc A* − p∞ A_e, floored at the
-    /// rockets' own thrust at their exit (the flow separates from a ramp it cannot fill).
-    fn rocket(&self, prim: &primary::PrimaryState, x: &ArccInputs, alone: f64) -> ArccOutputs {
-        let p = &self.params;
-        let a_e = p.nozzle_exit_area_m2();
-        let full = prim.cf_vac_total * prim.chamber_pressure_pa * p.throat_area_m2()
-            - x.ambient_pressure_pa * a_e;
-        let thrust = full.max(alone).max(0.0);
-        let lox = prim.mass_flow_kg_s * x.mixture_ratio / (1.0 + x.mixture_ratio);
-        let lh2 = prim.mass_flow_kg_s - lox;
-        // The frozen jet at the ramp's end, for the jet-interference outputs.
-        let exit = prim
-            .exit
-            .isentropic_to(prim.exit.p_pa * 1e-3)
-            .ok()
-            .and_then(|_| {
-                let (t0, p0) = prim.exit.stagnation().ok()?;
-                gas::at_area(
-                    prim.exit.gas,
-                    t0,
-                    p0,
-                    prim.mass_flow_kg_s,
-                    a_e,
-                    gas::Branch::Supersonic,
-                )
-                .ok()
-            })
-            .unwrap_or(prim.exit);
-        let mut o = ArccOutputs::off();
-        o.thrust_axial_n = thrust;
-        o.thrust_moment_nm = thrust * p.thrust_offset_m;
-        o.propellant_flow_kg_s = prim.mass_flow_kg_s;
-        o.lox_flow_kg_s = lox;
-        o.lh2_flow_kg_s = lh2;
-        o.specific_impulse_s = thrust / (prim.mass_flow_kg_s * G0_M_S2);
-        o.thrust_augmentation = if alone > 0.0 { thrust / alone } else { 1.0 };
-        o.chamber_pressure_pa = prim.chamber_pressure_pa;
-        o.nozzle_exit_pressure_ratio = (exit.p_pa / x.ambient_pressure_pa.max(1e-300)).min(1e6);
-        o.nozzle_exit_mach = exit.mach();
-        o.nozzle_separated = alone > full;
-        o.stations[2] = Station::of("2 rocket", &prim.exit, p.rocket_exit_area_m2());
-        o.stations[7] = Station::of("e", &exit, a_e);
-        o
-    }
 }
 
 fn check_inputs(x: &ArccInputs) -> Result<(), crate::validation::InvalidValue> {
@@ -403,18 +309,4 @@ fn check_inputs(x: &ArccInputs) -> Result<(), crate::validation::InvalidValue> {
         (0.0..=4.0).contains(&x.duct_equivalence_ratio),
         "must be within 0..4",
     )
-}
-
-impl crate::validation::ErrorClass for ArccError {
-    /// Bad parameters or inputs and states no phase can reach: no; a solver that did not
-    /// converge: yes (the next inputs may lie closer to the last solution).
-    fn may_succeed_with_smaller_step(&self) -> bool {
-        match self {
-            ArccError::Invalid(_) | ArccError::Unreachable { .. } => false,
-            ArccError::Thermo { source, .. } => source.may_succeed_with_smaller_step(),
-            ArccError::Gasdyn(e) => e.may_retry(),
-            ArccError::Root(_) | ArccError::NotConverged { .. } => true,
-            ArccError::Choked { .. } | ArccError::ThermalChoke { .. } => false,
-        }
-    }
 }

@@ -55,13 +55,7 @@ pub fn expand(
     let tan = p.nozzle_ramp_angle_rad.tan();
     // A burner exit choked in equilibrium is just short of its frozen sonic area; the frozen
     // expansion starts from that throat at the head of the ramp.
-    let rest = Flow {
-        t_k: t0,
-        p_pa: p0,
-        v_m_s: 0.0,
-        ..*s5
-    };
-    let throat = rest.sonic()?;
+    let throat = Flow::at_rest(s5.gas, t0, p0, s5.mass_flow_kg_s).sonic()?;
     let a_throat = throat.area_m2().max(a5);
     let pressure_at = |a: f64| -> Result<f64, ArccError> {
         if a <= a_throat {
