@@ -217,7 +217,7 @@ fn prop_duct_conserves_mass_momentum_energy_and_elements() {
             duct_equivalence_ratio: 1.0,
             hydrogen,
         };
-        let s = duct::solve(&d, air, p0, branch, 1.0, &mut None).unwrap();
+        let s = duct::solve(&d, air, p0, branch, 1.0, &mut Default::default()).unwrap();
         let a = p.duct_area_m2();
         let injected = s.duct_fuel_kg_s + s.coolant_kg_s;
         let rel = |x: f64, y: f64| (x / y - 1.0).abs();
@@ -253,7 +253,7 @@ fn prop_duct_conserves_mass_momentum_energy_and_elements() {
             "M {mach}: energy {e_out} vs {e_in}"
         );
         // Elements: H, O, N, Ar.
-        let budget = |g: &gas::Gas| ElementBudget::from_moles_per_kg(&g.moles_per_kg).mol_per_kg;
+        let budget = |g: &gas::Gas| ElementBudget::from_moles_per_kg(g.moles_per_kg()).mol_per_kg;
         let (bp, ba, bh, b5) = (
             budget(&s.primary_3.gas),
             budget(&s.air_3.gas),

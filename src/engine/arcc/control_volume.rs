@@ -16,6 +16,23 @@ use crate::thermo::{equilibrium_hp, ElementBudget, EquilibriumState};
 /// (γ−1)M²/2 ≈ 0.15 per iteration, so 40 reach 1e-13.
 const SONIC_ITERATIONS: usize = 40;
 
+/// What one burner-exit solution leaves for the next (within a call and from the previous
+/// macro step): the equilibrium to start from, and the sonic and exit speeds to search near.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct ExitWarm {
+    /// The last equilibrium state solved.
+    pub equilibrium: Option<EquilibriumState>,
+    /// The last sonic speed (m/s).
+    pub sonic_speed_m_s: Option<f64>,
+    /// The last exit speed (m/s).
+    pub exit_speed_m_s: Option<f64>,
+}
+
+/// Relative tolerance of the sonic speed of [`equilibrium_exit`]. The flux is stationary
+/// there, so the choking margin's error is the square of this (1e-18): the speed itself is
+/// needed only to split the two branches.
+const SONIC_REL_TOL: f64 = 1e-9;
+
 /// A solved segment exit.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Exit {
@@ -111,9 +128,10 @@ pub fn equilibrium_exit(
     h0: f64,
     area_m2: f64,
     branch: Branch,
-    warm: &mut Option<EquilibriumState>,
+    hints: &mut ExitWarm,
 ) -> Result<(Exit, EquilibriumState), ArccError> {
-    let elements = ElementBudget::from_moles_per_kg(&unburnt.moles_per_kg);
+    let warm = &mut hints.equilibrium;
+    let elements = ElementBudget::from_moles_per_kg(unburnt.moles_per_kg());
     let v_top = impulse_n / mdot;
     let state = |v: f64, warm: &mut Option<EquilibriumState>| {
         let p = (impulse_n - mdot * v) / area_m2;
@@ -137,12 +155,16 @@ pub fn equilibrium_exit(
     };
     // The sonic point, where the flux is largest: V = a_eq(state(V)) by fixed point (the map
     // contracts like the frozen one, see SONIC_ITERATIONS); a speed beyond the data halves.
-    let mut v_s = 0.3 * v_top;
+    // The previous sonic speed starts it when there is one.
+    let mut v_s = hints
+        .sonic_speed_m_s
+        .filter(|v| *v > 0.0 && *v < 0.999 * v_top)
+        .unwrap_or(0.3 * v_top);
     for _ in 0..SONIC_ITERATIONS {
         match state(v_s, warm) {
             Ok(st) => {
                 let next = st.speed_of_sound_m_s.min(0.999 * v_top);
-                let done = (next - v_s).abs() < 1e-12 * v_s;
+                let done = (next - v_s).abs() < SONIC_REL_TOL * v_s;
                 v_s = next;
                 if done {
                     break;
@@ -163,11 +185,26 @@ pub fn equilibrium_exit(
     };
     // At the choking limit (margin ≈ 0) both roots are the sonic point, and a re-evaluation
     // there may round below zero: the exit is then sonic.
-    let v = match crate::numerics::brent(|v| flux(v, warm), lo, hi, 1e-12 * v_top, 200) {
+    hints.sonic_speed_m_s = Some(v_s);
+    let tol = 1e-12 * v_top;
+    // Near the previous exit speed when it lies on this branch (a few flux evaluations), else
+    // over the whole branch.
+    let near = hints
+        .exit_speed_m_s
+        .filter(|v| *v > lo && *v < hi)
+        .and_then(|g| {
+            crate::numerics::brent_near(|v| flux(v, warm), g, 1e-4 * g, lo, hi, tol, 200).ok()
+        });
+    let found = match near {
+        Some(root) => Ok(root),
+        None => crate::numerics::brent(|v| flux(v, warm), lo, hi, tol, 200),
+    };
+    let v = match found {
         Ok(root) => root.x,
         Err(crate::numerics::RootError::NotBracketed { .. }) if margin < 1e-9 => v_s,
         Err(e) => return Err(e.into()),
     };
+    hints.exit_speed_m_s = Some(v);
     let s = state(v, warm)?;
     let flow = Flow {
         gas: Gas::new(s.moles_per_kg),

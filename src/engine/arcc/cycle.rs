@@ -14,12 +14,12 @@
 //! between ram and scram on consecutive steps; it leaves ram or scram only when that phase's
 //! solution stops existing.
 
+use super::control_volume::ExitWarm;
 use super::duct::{solve, DuctInputs, DuctSolution};
 use super::gas::Branch;
 use super::inlet::InletState;
 use super::{ArccError, EjectorConstraint};
 use crate::engine::OperatingPhase;
-use crate::thermo::EquilibriumState;
 
 /// Brent tolerance on the air flow, relative to its bracket (1e-10: far below the 1e-6 at
 /// which thrust changes are visible, and a few iterations more than 1e-6).
@@ -36,6 +36,31 @@ pub struct Closed {
     pub duct: DuctSolution,
     /// Which constraint set the air flow.
     pub constraint: EjectorConstraint,
+    /// The closure's unknown at the solution (the duct-fuel scale of scram, the air's total
+    /// pressure of ram, the air flow of the ejector), for the next call to start from.
+    pub unknown: f64,
+}
+
+/// Weight of the burner's choking margin against the exit's pressure excess p5/p∞ − 1 in the
+/// ejector's residual: margins are a few per cent where pressure excesses are of order one.
+const MARGIN_WEIGHT: f64 = 100.0;
+
+/// Half-width of the first bracket around a warm start, relative to it: a 0.02 s macro step
+/// moves the unknowns by 1e-4–1e-3 of their value; brent_near doubles it as needed.
+const WARM_STEP: f64 = 1e-4;
+
+/// The root of `residual` near `hint` within `[lo, hi]` when a hint is given and a sign change
+/// is found near it; `None` sends the caller to its full-bracket search.
+fn near_root(
+    residual: &mut impl FnMut(f64) -> f64,
+    hint: Option<f64>,
+    lo: f64,
+    hi: f64,
+    tol: f64,
+) -> Option<f64> {
+    let g = hint.filter(|g| *g > lo && *g < hi)?;
+    let r = crate::numerics::brent_near(residual, g, WARM_STEP * g, lo, hi, tol, MAX_ITER);
+    r.ok().map(|r| r.x)
 }
 
 fn is_choke(e: &ArccError) -> bool {
@@ -46,7 +71,7 @@ fn is_choke(e: &ArccError) -> bool {
 pub fn scram(
     d: &DuctInputs,
     inlet: &InletState,
-    warm: &mut Option<EquilibriumState>,
+    warm: &mut ExitWarm,
 ) -> Result<Option<Closed>, ArccError> {
     let Some(s) = inlet.started else {
         return Ok(None);
@@ -55,15 +80,15 @@ pub fn scram(
         return Ok(None);
     }
     let air = s.flow.mass_flow_kg_s;
-    let run = |scale: f64, warm: &mut Option<EquilibriumState>| {
-        solve(d, air, s.p0_pa, Branch::Supersonic, scale, warm)
-    };
+    let run =
+        |scale: f64, warm: &mut ExitWarm| solve(d, air, s.p0_pa, Branch::Supersonic, scale, warm);
     match run(1.0, warm) {
         Ok(duct) => {
             return Ok(Some(Closed {
                 phase: OperatingPhase::Scram,
                 duct,
                 constraint: EjectorConstraint::Capture,
+                unknown: 1.0,
             }))
         }
         Err(e) if is_choke(&e) => {}
@@ -91,6 +116,7 @@ pub fn scram(
         phase: OperatingPhase::Scram,
         duct: best,
         constraint: EjectorConstraint::FuelLimited,
+        unknown: lo,
     }))
 }
 
@@ -98,7 +124,8 @@ pub fn scram(
 pub fn ram(
     d: &DuctInputs,
     inlet: &InletState,
-    warm: &mut Option<EquilibriumState>,
+    warm: &mut ExitWarm,
+    hint: Option<f64>,
 ) -> Result<Option<Closed>, ArccError> {
     let Some(s) = inlet.started else {
         return Ok(None);
@@ -117,29 +144,31 @@ pub fn ram(
         Err(e) if is_choke(&e) => -1.0,
         Err(_) => f64::NAN,
     };
-    let (r_lo, r_hi) = (residual(p0_ns), residual(s.p0_pa));
-    if !(r_lo.is_finite() && r_hi.is_finite()) || r_hi < 0.0 {
-        return Ok(None); // unstarted: even the ramp shock's recovery chokes the burner
-    }
-    if r_lo > 0.0 {
-        // Even a normal shock leaves the burner unchoked: a ramjet with a normal shock in the
-        // isolator and a subsonic exit (the evaluation prefers scram where scram closes).
-        let duct = solve(d, air, p0_ns, Branch::Subsonic, 1.0, warm)?;
-        return Ok(Some(Closed {
-            phase: OperatingPhase::Ram,
-            duct,
-            constraint: EjectorConstraint::NormalShock,
-        }));
-    }
-    let root = crate::numerics::brent(&mut residual, p0_ns, s.p0_pa, REL_TOL * s.p0_pa, MAX_ITER)?;
+    let tol = REL_TOL * s.p0_pa;
+    let x = match near_root(&mut residual, hint, p0_ns, s.p0_pa, tol) {
+        Some(x) => x,
+        None => match bracket_ram(&mut residual, p0_ns, s.p0_pa, tol)? {
+            RamBracket::Root(x) => x,
+            RamBracket::Unstarted => return Ok(None),
+            RamBracket::NormalShock => {
+                let duct = solve(d, air, p0_ns, Branch::Subsonic, 1.0, warm)?;
+                return Ok(Some(Closed {
+                    phase: OperatingPhase::Ram,
+                    duct,
+                    constraint: EjectorConstraint::NormalShock,
+                    unknown: p0_ns,
+                }));
+            }
+        },
+    };
     // The root may sit on the choked side by a rounding: step to the nearest unchoked point.
-    let mut p0 = root.x;
+    let mut p0 = x;
     let mut duct = solve(d, air, p0, Branch::Subsonic, 1.0, warm);
     for k in 1..=40 {
         if duct.is_ok() {
             break;
         }
-        p0 = (root.x * (1.0 + 1e-9 * f64::from(k * k))).min(s.p0_pa);
+        p0 = (x * (1.0 + 1e-9 * f64::from(k * k))).min(s.p0_pa);
         duct = solve(d, air, p0, Branch::Subsonic, 1.0, warm);
     }
     let duct = duct?;
@@ -147,7 +176,38 @@ pub fn ram(
         phase: OperatingPhase::Ram,
         duct,
         constraint: EjectorConstraint::ThermalChoke,
+        unknown: p0,
     }))
+}
+
+/// What the full bracket of the ram closure holds.
+enum RamBracket {
+    /// The thermally choked solution's total pressure.
+    Root(f64),
+    /// Even the ramp shock's recovery chokes the burner.
+    Unstarted,
+    /// Even a normal shock leaves the burner unchoked.
+    NormalShock,
+}
+
+/// The ram closure over its whole bracket, from the normal-shock to the ramp-shock recovery.
+fn bracket_ram(
+    residual: &mut impl FnMut(f64) -> f64,
+    p0_ns: f64,
+    p0_ramp: f64,
+    tol: f64,
+) -> Result<RamBracket, ArccError> {
+    let (r_lo, r_hi) = (residual(p0_ns), residual(p0_ramp));
+    if !(r_lo.is_finite() && r_hi.is_finite()) || r_hi < 0.0 {
+        return Ok(RamBracket::Unstarted);
+    }
+    if r_lo > 0.0 {
+        // A ramjet with a normal shock in the isolator and a subsonic exit (the evaluation
+        // prefers scram where scram closes).
+        return Ok(RamBracket::NormalShock);
+    }
+    let root = crate::numerics::brent(residual, p0_ns, p0_ramp, tol, MAX_ITER)?;
+    Ok(RamBracket::Root(root.x))
 }
 
 /// Ejector: the entrained air flow that lets the burned flow leave the duct.
@@ -155,7 +215,8 @@ pub fn ejector(
     d: &DuctInputs,
     inlet: &InletState,
     p_inf_pa: f64,
-    warm: &mut Option<EquilibriumState>,
+    warm: &mut ExitWarm,
+    hint: Option<f64>,
 ) -> Result<Option<Closed>, ArccError> {
     let p0 = inlet.p0_unstarted_pa;
     // Upper bound of the air flow: what the duct can pass beside the struts at all (sonic
@@ -169,31 +230,46 @@ pub fn ejector(
     if capture < upper {
         (upper, cap) = (capture, EjectorConstraint::Capture);
     }
+    // Positive while the burned flow leaves against p∞ unchoked; zero where its pressure falls
+    // to p∞ or where the burner reaches its choking limit, whichever comes first. The choking
+    // margin is continuous through the limit (negative beyond it), so the residual is too, and
+    // Brent converges superlinearly on either condition instead of bisecting a jump.
     let mut residual = |air: f64| match solve(d, air, p0, Branch::Subsonic, 1.0, warm) {
-        Ok(duct) if duct.burned_5.mach() < 1.0 => duct.burned_5.p_pa / p_inf_pa - 1.0,
+        Ok(duct) if duct.burned_5.mach() < 1.0 => {
+            (duct.burned_5.p_pa / p_inf_pa - 1.0).min(MARGIN_WEIGHT * duct.margin)
+        }
         Ok(_) => -1.0,
+        Err(ArccError::ThermalChoke { margin }) => MARGIN_WEIGHT * margin,
         Err(e) if is_choke(&e) => -1.0,
         Err(_) => f64::NAN,
     };
     let lo = upper * 1e-4;
-    let (r_lo, r_hi) = (residual(lo), residual(upper * (1.0 - 1e-9)));
-    if r_lo.is_nan() || r_lo <= 0.0 {
-        return Ok(None); // not even a trickle of air leaves against p∞
-    }
-    if r_hi >= 0.0 {
-        if cap == EjectorConstraint::Capture && started_capture.is_some() {
-            return Ok(None); // the duct swallows the whole started capture: ram or scram
+    let tol = REL_TOL * upper;
+    let x = match near_root(&mut residual, hint, lo, upper, tol) {
+        Some(x) => x,
+        None => {
+            let (r_lo, r_hi) = (residual(lo), residual(upper * (1.0 - 1e-9)));
+            if r_lo.is_nan() || r_lo <= 0.0 {
+                return Ok(None); // not even a trickle of air leaves against p∞
+            }
+            if r_hi >= 0.0 {
+                if cap == EjectorConstraint::Capture && started_capture.is_some() {
+                    return Ok(None); // the duct swallows the whole started capture: ram or scram
+                }
+                let air = upper * (1.0 - 1e-9);
+                let duct = solve(d, air, p0, Branch::Subsonic, 1.0, warm)?;
+                return Ok(Some(Closed {
+                    phase: OperatingPhase::Ejector,
+                    duct,
+                    constraint: cap,
+                    unknown: air,
+                }));
+            }
+            crate::numerics::brent(&mut residual, lo, upper, tol, MAX_ITER)?.x
         }
-        let duct = solve(d, upper * (1.0 - 1e-9), p0, Branch::Subsonic, 1.0, warm)?;
-        return Ok(Some(Closed {
-            phase: OperatingPhase::Ejector,
-            duct,
-            constraint: cap,
-        }));
-    }
-    let root = crate::numerics::brent(&mut residual, lo, upper, REL_TOL * upper, MAX_ITER)?;
+    };
     // The side of the root where the duct still has a solution.
-    let mut air = root.x;
+    let mut air = x;
     let mut duct = solve(d, air, p0, Branch::Subsonic, 1.0, warm);
     for _ in 0..40 {
         if duct.is_ok() {
@@ -214,5 +290,6 @@ pub fn ejector(
         phase: OperatingPhase::Ejector,
         duct,
         constraint,
+        unknown: air,
     }))
 }

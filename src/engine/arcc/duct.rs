@@ -17,12 +17,11 @@
 //!   Crawford, 4th ed., eq. 11-34). The wall heat is carried back to the stream by the
 //!   hydrogen that cooled it (regenerative), so the duct is adiabatic overall.
 
-use super::control_volume::{equilibrium_exit, frozen_exit};
+use super::control_volume::{equilibrium_exit, frozen_exit, ExitWarm};
 use super::gas::{at_area, Branch, Flow, Gas};
 use super::primary::PrimaryState;
 use super::{ArccError, ArccParams};
 use crate::aero::friction::{cf_compressible, reynolds_number};
-use crate::thermo::EquilibriumState;
 
 /// H2 mass per kg of air at stoichiometry: 2 × 2.016 g per 31.998 g O2, O2 mass fraction
 /// 0.2314 in dry air.
@@ -108,7 +107,7 @@ pub fn solve(
     air_p0_pa: f64,
     branch: Branch,
     fuel_scale: f64,
-    warm: &mut Option<EquilibriumState>,
+    warm: &mut ExitWarm,
 ) -> Result<DuctSolution, ArccError> {
     let p = d.params;
     let area = p.duct_area_m2();

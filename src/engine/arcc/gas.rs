@@ -8,8 +8,10 @@
 //! isentrope is s(T, p) = const with the mixture's entropy, not p ∝ T^(γ/(γ−1)).
 
 use super::ArccError;
-use crate::thermo::data::N_SPECIES;
+use crate::constants::R_UNIVERSAL_J_MOL_K;
+use crate::thermo::data::{N_SPECIES, SPECIES};
 use crate::thermo::mixture::frozen_properties;
+use crate::thermo::species::P_REF_PA;
 use crate::thermo::FrozenProperties;
 use serde::{Deserialize, Serialize};
 
@@ -22,11 +24,48 @@ const T_TOLERANCE: f64 = 1e-12;
 const MAX_ITERATIONS: usize = 60;
 
 /// A gas of fixed composition (mol of each species per kg).
+///
+/// The NASA polynomials are linear in their coefficients and all species join their two
+/// ranges at 1000 K, so the mixture's cp/R, h/(RT) and s/R per kg are the polynomials of the
+/// mole-weighted coefficient sums: one evaluation instead of one per species (the frozen
+/// properties cost one logarithm instead of 19). The sums are formed once, when the gas is
+/// made; [`Gas::at`] agrees with the species-by-species sum of
+/// [`crate::thermo::mixture`] to rounding (checked by a test).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(from = "Composition", into = "Composition")]
 pub struct Gas {
-    /// Moles of each species per kg of gas (the order of [`crate::thermo::data::SPECIES`]).
+    moles_per_kg: [f64; N_SPECIES],
+    /// Σ nᵢ aᵢ of the low (T < 1000 K) and high ranges.
+    low: [f64; 7],
+    high: [f64; 7],
+    /// Σ nᵢ (mol/kg).
+    n_sum: f64,
+    /// The entropy of mixing, −Σ nᵢ ln(nᵢ/Σn) (per R, per kg).
+    mixing_s_r: f64,
+}
+
+/// Where all species data join their two polynomial ranges (K); [`Gas::new`] relies on it.
+const T_MID_K: f64 = 1000.0;
+
+/// The serialized form of a [`Gas`]: its composition alone.
+#[derive(Clone, Serialize, Deserialize)]
+struct Composition {
     #[serde(with = "serde_arrays")]
-    pub moles_per_kg: [f64; N_SPECIES],
+    moles_per_kg: [f64; N_SPECIES],
+}
+
+impl From<Composition> for Gas {
+    fn from(c: Composition) -> Self {
+        Gas::new(c.moles_per_kg)
+    }
+}
+
+impl From<Gas> for Composition {
+    fn from(g: Gas) -> Self {
+        Composition {
+            moles_per_kg: g.moles_per_kg,
+        }
+    }
 }
 
 mod serde_arrays {
@@ -63,7 +102,35 @@ pub struct Flow {
 impl Gas {
     /// The gas of `moles_per_kg` (not renormalised).
     pub fn new(moles_per_kg: [f64; N_SPECIES]) -> Self {
-        Self { moles_per_kg }
+        let (mut low, mut high) = ([0.0; 7], [0.0; 7]);
+        let n_sum: f64 = moles_per_kg.iter().sum();
+        let mut mixing_s_r = 0.0;
+        for (sp, &n) in SPECIES.iter().zip(&moles_per_kg) {
+            debug_assert_eq!(
+                sp.t_mid_k, T_MID_K,
+                "{} joins its ranges elsewhere",
+                sp.name
+            );
+            if n > 0.0 {
+                for j in 0..7 {
+                    low[j] += n * sp.low[j];
+                    high[j] += n * sp.high[j];
+                }
+                mixing_s_r -= n * (n / n_sum).ln();
+            }
+        }
+        Self {
+            moles_per_kg,
+            low,
+            high,
+            n_sum,
+            mixing_s_r,
+        }
+    }
+
+    /// Moles of each species per kg of gas (the order of [`crate::thermo::data::SPECIES`]).
+    pub fn moles_per_kg(&self) -> &[f64; N_SPECIES] {
+        &self.moles_per_kg
     }
 
     /// Mass-weighted blend: `w_a` kg of `a` with `w_b` kg of `b`, per kg.
@@ -73,17 +140,53 @@ impl Gas {
         for (k, nk) in n.iter_mut().enumerate() {
             *nk = (a.moles_per_kg[k] * w_a + b.moles_per_kg[k] * w_b) / w;
         }
-        Gas { moles_per_kg: n }
+        Gas::new(n)
     }
 
-    /// Frozen properties at (T, p).
+    /// Frozen properties at (T, p) (T clamped to the data's 60–6000 K).
     pub fn at(&self, t_k: f64, p_pa: f64) -> FrozenProperties {
+        let t = t_k.clamp(T_MIN_K, T_MAX_K);
+        let a = if t < T_MID_K { &self.low } else { &self.high };
+        let (t2, t3, t4) = (t * t, t * t * t, t * t * t * t);
+        let cp_r = a[0] + a[1] * t + a[2] * t2 + a[3] * t3 + a[4] * t4;
+        let h_rt =
+            a[0] + a[1] * t / 2.0 + a[2] * t2 / 3.0 + a[3] * t3 / 4.0 + a[4] * t4 / 5.0 + a[5] / t;
+        let ln_p = (p_pa / P_REF_PA).ln();
+        let s_r = a[0] * t.ln()
+            + a[1] * t
+            + a[2] * t2 / 2.0
+            + a[3] * t3 / 3.0
+            + a[4] * t4 / 4.0
+            + a[6]
+            + self.mixing_s_r
+            - self.n_sum * ln_p;
+        let r = R_UNIVERSAL_J_MOL_K;
+        let (cp, h, s) = (cp_r * r, h_rt * r * t, s_r * r);
+        let m = 1.0 / self.n_sum;
+        let gamma = cp / (cp - self.n_sum * r);
+        FrozenProperties {
+            temperature_k: t,
+            pressure_pa: p_pa,
+            molar_mass_kg_mol: m,
+            cp_j_kg_k: cp,
+            enthalpy_j_kg: h,
+            entropy_j_kg_k: s,
+            gibbs_j_kg: h - t * s,
+            gamma,
+            speed_of_sound_m_s: (gamma * r * t / m).sqrt(),
+            density_kg_m3: p_pa * m / (r * t),
+        }
+    }
+
+    /// The same properties summed species by species ([`crate::thermo::mixture`]): the
+    /// reference [`Gas::at`] is checked against.
+    pub fn at_by_species(&self, t_k: f64, p_pa: f64) -> FrozenProperties {
         frozen_properties(&self.moles_per_kg, t_k.clamp(T_MIN_K, T_MAX_K), p_pa)
     }
 
     /// The specific gas constant R/W (J/(kg K)).
     pub fn gas_constant_j_kg_k(&self) -> f64 {
-        crate::constants::R_UNIVERSAL_J_MOL_K * self.moles_per_kg.iter().sum::<f64>()
+        R_UNIVERSAL_J_MOL_K * self.n_sum
     }
 
     /// The temperature at which the specific enthalpy is `h_j_kg` (Newton, h' = cp).
@@ -279,4 +382,37 @@ pub fn at_area(
         }
     })?;
     rest.isentropic_to(root.x)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The blended-coefficient properties equal the species-by-species sum to rounding
+    /// (1e-12 relative: a few ulps of sums of 19 terms of either sign), on both ranges.
+    #[test]
+    fn blended_properties_match_species_sum() {
+        let mut n = [0.0; N_SPECIES];
+        for (k, nk) in n.iter_mut().enumerate() {
+            *nk = if k % 3 == 0 { 0.0 } else { 1.0 + k as f64 };
+        }
+        let g = Gas::new(n);
+        for t in [70.0, 300.0, 999.0, 1000.0, 2500.0, 5900.0] {
+            for p in [10.0, 1e5, 3e7] {
+                let (a, b) = (g.at(t, p), g.at_by_species(t, p));
+                for (x, y) in [
+                    (a.cp_j_kg_k, b.cp_j_kg_k),
+                    (a.enthalpy_j_kg, b.enthalpy_j_kg),
+                    (a.entropy_j_kg_k, b.entropy_j_kg_k),
+                    (a.speed_of_sound_m_s, b.speed_of_sound_m_s),
+                    (a.density_kg_m3, b.density_kg_m3),
+                ] {
+                    assert!(
+                        (x - y).abs() <= 1e-12 * y.abs().max(1.0),
+                        "T {t} p {p}: {x} {y}"
+                    );
+                }
+            }
+        }
+    }
 }

@@ -35,7 +35,7 @@ pub use params::ArccParams;
 
 use crate::constants::G0_M_S2;
 use crate::engine::OperatingPhase;
-use crate::thermo::EquilibriumState;
+use control_volume::ExitWarm;
 use gas::Gas;
 use serde::{Deserialize, Serialize};
 
@@ -97,9 +97,12 @@ pub struct ArccEngine {
 pub struct Warm {
     /// The phase of the previous call (the hysteresis).
     pub phase: Option<OperatingPhase>,
-    /// The burner exit's equilibrium, to start the next one from.
+    /// The closure's unknown in that phase (see [`cycle::Closed::unknown`]): the next call
+    /// in the same phase searches near it first.
+    pub unknown: Option<f64>,
+    /// The burner exit's equilibrium and speeds, to start the next one from.
     #[serde(skip)]
-    pub equilibrium: Option<EquilibriumState>,
+    pub burner: ExitWarm,
 }
 
 impl ArccEngine {
@@ -129,6 +132,7 @@ impl ArccEngine {
         let p = &self.params;
         if x.throttle <= 0.0 {
             warm.phase = None;
+            warm.unknown = None;
             return Ok(ArccOutputs::off());
         }
         let pc = (x.throttle * p.chamber_pressure_max_pa).max(p.chamber_pressure_min_pa);
@@ -180,11 +184,12 @@ impl ArccEngine {
                 if ph == OperatingPhase::Ejector && found.is_some() {
                     break; // a ram fallback beats the ejector
                 }
-                let eq = &mut warm.equilibrium;
+                let hint = warm.unknown.filter(|_| warm.phase == Some(ph));
+                let eq = &mut warm.burner;
                 let r = match ph {
                     OperatingPhase::Scram => cycle::scram(&d, &inl, eq),
-                    OperatingPhase::Ram => cycle::ram(&d, &inl, eq),
-                    _ => cycle::ejector(&d, &inl, p_inf, eq),
+                    OperatingPhase::Ram => cycle::ram(&d, &inl, eq, hint),
+                    _ => cycle::ejector(&d, &inl, p_inf, eq, hint),
                 };
                 // A phase whose solution fails numerically is treated as not closing.
                 if let Ok(Some(c)) = r {
@@ -203,9 +208,11 @@ impl ArccEngine {
         };
         let Some((c, inl)) = closed else {
             warm.phase = Some(OperatingPhase::Rocket);
+            warm.unknown = None;
             return Ok(self.rocket(&prim, x, rockets_alone));
         };
         warm.phase = Some(c.phase);
+        warm.unknown = Some(c.unknown);
         let choked = c.duct.margin < 1e-6 || c.duct.burned_5.mach() >= 1.0;
         let nz = nozzle::expand(p, &c.duct.burned_5, choked, p_inf)?;
         let s1 = &c.duct.air_1;

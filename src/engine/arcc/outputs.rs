@@ -33,7 +33,7 @@ pub struct Station {
 impl Station {
     /// The station `name` of the stream `f` through `area_m2`.
     pub fn of(name: &'static str, f: &Flow, area_m2: f64) -> Self {
-        let n = &f.gas.moles_per_kg;
+        let n = f.gas.moles_per_kg();
         let sum: f64 = n.iter().sum();
         let mut major: Vec<(String, f64)> = crate::thermo::data::SPECIES
             .iter()

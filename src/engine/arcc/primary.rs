@@ -137,7 +137,7 @@ impl Primary {
         let mix = |f: &dyn Fn(&Node) -> f64| corners.iter().map(|(n, w)| w * f(n)).sum::<f64>();
         let mut moles = [0.0; N_SPECIES];
         for (k, m) in moles.iter_mut().enumerate() {
-            *m = mix(&|n| n.exit_gas.moles_per_kg[k]);
+            *m = mix(&|n| n.exit_gas.moles_per_kg()[k]);
         }
         let cstar = mix(&|n| n.cstar_m_s);
         let mdot = pc_pa * throat_area_m2 / cstar;
