@@ -92,6 +92,8 @@
     <!-- 60 --><ScalarVariable name="pitch_command_rad" valueReference="59" description="Pitch the attitude loop tracks" causality="output" variability="discrete" initial="calculated"><Real unit="rad"/></ScalarVariable>
     <!-- 61 --><ScalarVariable name="phase" valueReference="60" description="Flight phase: 0 takeoff roll, 1 rotation, 2 climb, 3 constant-q, 4 transition, 5 rocket ascent, 6 coast, 7 insertion, 8 done" causality="output" variability="discrete" initial="calculated"><Integer/></ScalarVariable>
     <!-- 62 --><ScalarVariable name="mission_complete" valueReference="61" description="The target orbit is reached" causality="output" variability="discrete" initial="calculated"><Boolean/></ScalarVariable>
+    <!-- 63 --><ScalarVariable name="airbreathing_equivalence_ratio" valueReference="62" description="Equivalence ratio of the duct air with all the engine's hydrogen at full throttle (the duct_equivalence_ratio output is this times the throttle)" causality="parameter" variability="fixed" initial="exact"><Real min="0" max="4" start="1"/></ScalarVariable>
+    <!-- 64 --><ScalarVariable name="duct_equivalence_ratio" valueReference="63" description="Overall equivalence ratio of the engine's duct air with all its hydrogen: airbreathing_equivalence_ratio times the throttle (ARCC engines; a pure rocket ignores it)" causality="output" variability="discrete" initial="calculated"><Real/></ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -102,6 +104,7 @@
       <Unknown index="60" dependencies=""/>
       <Unknown index="61" dependencies=""/>
       <Unknown index="62" dependencies=""/>
+      <Unknown index="64" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="56"/>
@@ -111,6 +114,7 @@
       <Unknown index="60"/>
       <Unknown index="61"/>
       <Unknown index="62"/>
+      <Unknown index="64"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

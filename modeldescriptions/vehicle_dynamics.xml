@@ -51,7 +51,7 @@
     <!-- 22 --><ScalarVariable name="drag_n" valueReference="21" description="Drag, opposite the Earth-relative velocity" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
     <!-- 23 --><ScalarVariable name="aero_moment_nm" valueReference="22" description="Aerodynamic pitching moment about the c.g." causality="input" variability="continuous"><Real unit="N.m" start="0"/></ScalarVariable>
     <!-- 24 --><ScalarVariable name="control_moment_nm" valueReference="23" description="Reaction-control pitching moment" causality="input" variability="continuous"><Real unit="N.m" start="0"/></ScalarVariable>
-    <!-- 25 --><ScalarVariable name="propellant_flow_kg_s" valueReference="24" description="Propellant mass flow leaving the vehicle" causality="input" variability="continuous"><Real unit="kg/s" min="0" start="0"/></ScalarVariable>
+    <!-- 25 --><ScalarVariable name="propellant_flow_kg_s" valueReference="24" description="Propellant mass flow leaving the vehicle; ignored when lox_flow_kg_s or lh2_flow_kg_s is positive, else drawn from the tanks in proportion to their contents" causality="input" variability="continuous"><Real unit="kg/s" min="0" start="0"/></ScalarVariable>
     <!-- 26 --><ScalarVariable name="altitude_m" valueReference="25" description="Geodetic altitude above WGS-84" causality="output" variability="continuous" initial="calculated"><Real unit="m"/></ScalarVariable>
     <!-- 27 --><ScalarVariable name="latitude_rad" valueReference="26" description="Geodetic latitude" causality="output" variability="continuous" initial="calculated"><Real unit="rad"/></ScalarVariable>
     <!-- 28 --><ScalarVariable name="longitude_rad" valueReference="27" description="Longitude" causality="output" variability="continuous" initial="calculated"><Real unit="rad"/></ScalarVariable>
@@ -83,7 +83,14 @@
     <!-- 54 --><ScalarVariable name="velocity_eci_y_m_s" valueReference="53" description="ECI velocity y" causality="output" variability="continuous" initial="calculated"><Real unit="m/s"/></ScalarVariable>
     <!-- 55 --><ScalarVariable name="velocity_eci_z_m_s" valueReference="54" description="ECI velocity z" causality="output" variability="continuous" initial="calculated"><Real unit="m/s"/></ScalarVariable>
     <!-- 56 --><ScalarVariable name="on_ground" valueReference="55" description="Rolling on the runway" causality="output" variability="discrete" initial="calculated"><Boolean/></ScalarVariable>
-    <!-- 57 --><ScalarVariable name="propellant_exhausted" valueReference="56" description="The usable propellant is used up" causality="output" variability="discrete" initial="calculated"><Boolean/></ScalarVariable>
+    <!-- 57 --><ScalarVariable name="propellant_exhausted" valueReference="56" description="The usable propellant is used up: either tank is empty" causality="output" variability="discrete" initial="calculated"><Boolean/></ScalarVariable>
+    <!-- 58 --><ScalarVariable name="lox_mass_kg" valueReference="57" description="LOX load; with lh2_mass_kg the tanks are separate and must add up to propellant_mass_kg (both 0: one common tank)" causality="parameter" variability="fixed" initial="exact"><Real unit="kg" min="0" start="0"/></ScalarVariable>
+    <!-- 59 --><ScalarVariable name="lh2_mass_kg" valueReference="58" description="LH2 load; see lox_mass_kg" causality="parameter" variability="fixed" initial="exact"><Real unit="kg" min="0" start="0"/></ScalarVariable>
+    <!-- 60 --><ScalarVariable name="density_scale" valueReference="59" description="Factor on the USSA 1976 density and pressure (temperature kept), for dispersion studies" causality="parameter" variability="fixed" initial="exact"><Real min="0.1" max="10" start="1"/></ScalarVariable>
+    <!-- 61 --><ScalarVariable name="lox_flow_kg_s" valueReference="60" description="LOX flow leaving the vehicle (drawn from the LOX tank)" causality="input" variability="continuous"><Real unit="kg/s" min="0" start="0"/></ScalarVariable>
+    <!-- 62 --><ScalarVariable name="lh2_flow_kg_s" valueReference="61" description="LH2 flow leaving the vehicle (drawn from the LH2 tank)" causality="input" variability="continuous"><Real unit="kg/s" min="0" start="0"/></ScalarVariable>
+    <!-- 63 --><ScalarVariable name="lox_remaining_kg" valueReference="62" description="LOX left (0 with a common tank)" causality="output" variability="continuous" initial="calculated"><Real unit="kg"/></ScalarVariable>
+    <!-- 64 --><ScalarVariable name="lh2_remaining_kg" valueReference="63" description="LH2 left (0 with a common tank)" causality="output" variability="continuous" initial="calculated"><Real unit="kg"/></ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -119,6 +126,8 @@
       <Unknown index="55" dependencies=""/>
       <Unknown index="56" dependencies=""/>
       <Unknown index="57" dependencies=""/>
+      <Unknown index="63" dependencies=""/>
+      <Unknown index="64" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="26"/>
@@ -153,6 +162,8 @@
       <Unknown index="55"/>
       <Unknown index="56"/>
       <Unknown index="57"/>
+      <Unknown index="63"/>
+      <Unknown index="64"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

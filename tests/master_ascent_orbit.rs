@@ -1,5 +1,6 @@
-//! The four-FMU ascent of examples/master_ascent (with its ascent.ssv) flown by the master, in
-//! process, from the runway to the guidance defaults' 100 x 400 km orbit.
+//! The four-FMU ascents flown by the master, in process, from the runway to the guidance
+//! defaults' 100 x 400 km orbit: examples/master_ascent (the ARCC engine) and
+//! examples/rocket_ascent (the same airframe on the pure rocket), each with its ascent.ssv.
 
 mod master_support;
 
@@ -11,14 +12,20 @@ use master_support::{product_fmus, root};
 /// (not on the stop time or the below-ground stop) in the target orbit, without exceeding the
 /// guidance's dynamic-pressure limit on the way.
 #[test]
-fn regress_master_ascent_reaches_orbit() {
+fn regress_rocket_ascent_reaches_orbit() {
+    reaches_orbit("examples/rocket_ascent/SystemStructure.ssd");
+}
+
+/// The same for the ARCC engine (examples/master_ascent), with the limits the guidance keeps.
+#[test]
+fn regress_arcc_ascent_reaches_orbit() {
+    reaches_orbit("examples/master_ascent/SystemStructure.ssd");
+}
+
+fn reaches_orbit(system: &str) {
     let root = root();
     product_fmus();
-    let w = Wiring::load(
-        &root.join("examples/master_ascent/SystemStructure.ssd"),
-        &[],
-    )
-    .unwrap();
+    let w = Wiring::load(&root.join(system), &[]).unwrap();
     let opts = Options {
         stop_when: vec![
             "guidance.mission_complete".into(),
@@ -41,8 +48,8 @@ fn regress_master_ascent_reaches_orbit() {
     );
     let last = t.rows.last().unwrap();
     let (periapsis_m, apoapsis_m) = (last[1], last[2]);
-    // Tolerances of issue 6's guidance requirements (periapsis within 2 km, apoapsis within
-    // 10 km of the target); the measured run (README.md) is within 20 m of both.
+    // Tolerances of the ascent requirements (periapsis within 2 km, apoapsis within 10 km of
+    // the target); the measured runs (the examples' READMEs) are within 200 m of both.
     assert!(
         (periapsis_m - 100e3).abs() <= 2e3,
         "periapsis {periapsis_m} m at t = {} s",

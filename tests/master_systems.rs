@@ -42,17 +42,25 @@ fn val_takeoff_system_conserves_mass() {
     assert!(t.rows.last().unwrap()[2] > 0.0 && t.rows[0][2].abs() < 1e-6);
 }
 
-/// The four-FMU wiring of examples/master_ascent loads, passes every check and steps.
+/// The four-FMU wirings of examples/master_ascent (ARCC: 45 links, the split propellant flows,
+/// the duct's equivalence ratio and the jet-interference inputs) and examples/rocket_ascent
+/// (41) load, pass every check and step.
 #[test]
 fn regress_four_fmu_ascent_wiring_runs() {
+    for (system, links) in [("master_ascent", 45), ("rocket_ascent", 41)] {
+        wiring_runs(system, links);
+    }
+}
+
+fn wiring_runs(system: &str, links: usize) {
     let root = root();
     product_fmus();
     let w = Wiring::load(
-        &root.join("examples/master_ascent/SystemStructure.ssd"),
+        &root.join(format!("examples/{system}/SystemStructure.ssd")),
         &[],
     )
     .unwrap();
-    assert_eq!(w.links.len(), 41);
+    assert_eq!(w.links.len(), links, "{system}");
     let opts = Options {
         stop_time_s: Some(5.0),
         stop_when: vec!["guidance.mission_complete".into()],

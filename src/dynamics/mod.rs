@@ -12,6 +12,7 @@ pub mod ground;
 pub mod navigation;
 pub mod orbit;
 pub mod params;
+pub mod tanks;
 pub mod vehicle;
 
 pub use navigation::Navigation;

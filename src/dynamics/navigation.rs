@@ -51,6 +51,10 @@ pub struct Navigation {
     pub mass_kg: f64,
     /// Propellant left (kg).
     pub propellant_remaining_kg: f64,
+    /// LOX left (kg; zero with a common tank).
+    pub lox_remaining_kg: f64,
+    /// LH2 left (kg; zero with a common tank).
+    pub lh2_remaining_kg: f64,
     /// Osculating apoapsis altitude above the equatorial radius (m).
     pub apoapsis_altitude_m: f64,
     /// Osculating periapsis altitude above the equatorial radius (m).
@@ -76,7 +80,7 @@ pub struct Navigation {
     pub velocity_eci_z_m_s: f64,
     /// Rolling on the runway.
     pub on_ground: bool,
-    /// The propellant is used up (mass at dry mass).
+    /// The propellant is used up: either tank is empty.
     pub propellant_exhausted: bool,
 }
 
@@ -86,7 +90,9 @@ impl Vehicle {
         let (r, v) = self.inertial_state();
         let frame = LocalFrame::at(&r, &v, earth_angle_rad(self.time_s), self.heading_hint_rad);
         let g = frame.geodetic;
-        let air = ussa1976_extended(g.altitude_m)?;
+        let mut air = ussa1976_extended(g.altitude_m)?;
+        air.density_kg_m3 *= self.params.density_scale;
+        air.pressure_pa *= self.params.density_scale;
         let el = orbit::elements(&r, &v);
         let p = &self.params;
         let u = &self.last_inputs;
@@ -132,7 +138,9 @@ impl Vehicle {
             ambient_density_kg_m3: air.density_kg_m3,
             speed_of_sound_m_s: air.speed_of_sound_m_s,
             mass_kg: self.mass_kg,
-            propellant_remaining_kg: self.mass_kg - p.dry_mass_kg,
+            propellant_remaining_kg: self.tanks.total_kg(),
+            lox_remaining_kg: self.tanks.lox_kg,
+            lh2_remaining_kg: self.tanks.lh2_kg,
             apoapsis_altitude_m: el.apoapsis_altitude_m,
             periapsis_altitude_m: el.periapsis_altitude_m,
             inclination_rad: el.inclination_rad,
@@ -145,7 +153,7 @@ impl Vehicle {
             velocity_eci_y_m_s: v.y,
             velocity_eci_z_m_s: v.z,
             on_ground: self.on_ground(),
-            propellant_exhausted: self.mass_kg <= p.dry_mass_kg,
+            propellant_exhausted: self.tanks.exhausted(),
         })
     }
 }

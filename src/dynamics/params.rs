@@ -19,6 +19,14 @@ pub struct VehicleParams {
     pub dry_mass_kg: f64,
     /// Usable propellant at the start (kg). Default 250 t, so 350 t at take-off.
     pub propellant_mass_kg: f64,
+    /// LOX load (kg). With `lh2_mass_kg`, the tanks are separate and the two must add up to
+    /// `propellant_mass_kg`; both zero (the default) is one common tank.
+    pub lox_mass_kg: f64,
+    /// LH2 load (kg); see `lox_mass_kg`.
+    pub lh2_mass_kg: f64,
+    /// Factor on the USSA 1976 density and pressure at every altitude (temperature kept), for
+    /// dispersion studies. Default 1.
+    pub density_scale: f64,
     /// Pitch moment of inertia about the centre of gravity (kg·m²). Default 8e7, about
     /// m L²/16 for 350 t and 60 m.
     pub pitch_inertia_kg_m2: f64,
@@ -57,6 +65,9 @@ impl VehicleParams {
         runway_heading_rad: 90.0 * DEG,
         dry_mass_kg: 100_000.0,
         propellant_mass_kg: 250_000.0,
+        lox_mass_kg: 0.0,
+        lh2_mass_kg: 0.0,
+        density_scale: 1.0,
         pitch_inertia_kg_m2: 8.0e7,
         runway_friction: 0.02,
         max_ground_pitch_rad: 12.0 * DEG,
@@ -94,8 +105,13 @@ pub struct VehicleInputs {
     pub aero_moment_nm: f64,
     /// Reaction-control pitching moment (N·m).
     pub control_moment_nm: f64,
-    /// Propellant mass flow leaving the vehicle (kg/s).
+    /// Propellant mass flow leaving the vehicle (kg/s): used when the split flows are zero
+    /// (see [`super::tanks`]).
     pub propellant_flow_kg_s: f64,
+    /// LOX flow leaving the vehicle (kg/s).
+    pub lox_flow_kg_s: f64,
+    /// LH2 flow leaving the vehicle (kg/s).
+    pub lh2_flow_kg_s: f64,
 }
 
 /// What can be wrong with the parameters or inputs.
@@ -143,6 +159,19 @@ impl VehicleParams {
             p.propellant_mass_kg,
             p.propellant_mass_kg >= 0.0,
             "must not be negative"
+        );
+        crate::rule!(p.lox_mass_kg, p.lox_mass_kg >= 0.0, "must not be negative");
+        crate::rule!(p.lh2_mass_kg, p.lh2_mass_kg >= 0.0, "must not be negative");
+        let tanks = p.lox_mass_kg + p.lh2_mass_kg;
+        crate::rule!(
+            p.propellant_mass_kg,
+            tanks == 0.0 || (p.propellant_mass_kg - tanks).abs() <= 1e-9 * tanks.max(1.0) + 1e-3,
+            "must equal lox_mass_kg + lh2_mass_kg when tank loads are given"
+        );
+        crate::rule!(
+            p.density_scale,
+            (0.1..=10.0).contains(&p.density_scale),
+            "must be within 0.1..10"
         );
         crate::rule!(
             p.pitch_inertia_kg_m2,

@@ -7,6 +7,7 @@ use super::frames::LocalFrame;
 use super::gravity;
 use super::ground::{self, Runway};
 use super::params::{DynamicsError, VehicleInputs, VehicleParams};
+use super::tanks::{Draw, Tanks};
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
@@ -42,8 +43,10 @@ pub struct Vehicle {
     pub pitch_rad: f64,
     /// Inertial pitch rate (rad/s).
     pub pitch_rate_rad_s: f64,
-    /// Mass (kg).
+    /// Mass (kg): the dry mass and what the tanks hold.
     pub mass_kg: f64,
+    /// The propellant tanks.
+    pub tanks: Tanks,
     /// Time of the state (s).
     pub time_s: f64,
     /// Last known heading (rad), used when the horizontal speed vanishes.
@@ -102,6 +105,11 @@ impl Vehicle {
             pitch_rad: pitch,
             pitch_rate_rad_s: 0.0,
             mass_kg: params.dry_mass_kg + params.propellant_mass_kg,
+            tanks: Tanks::full(
+                params.lox_mass_kg,
+                params.lh2_mass_kg,
+                params.propellant_mass_kg,
+            ),
             time_s,
             heading_hint_rad: heading,
             last_inputs: VehicleInputs::default(),
@@ -138,13 +146,17 @@ impl Vehicle {
         let mut frame = None;
         for k in 0..n {
             let t = time_s + k as f64 * dt;
+            // The draw is constant over a substep; the mass follows the tanks exactly.
+            let draw = self.tanks.draw(inputs);
             match self.mode {
                 Mode::Ground { .. } => {
-                    self.ground_substep(inputs, t, dt);
+                    self.ground_substep(inputs, &draw, t, dt);
                     frame = None;
                 }
-                Mode::Flight { .. } => frame = self.flight_substep(inputs, t, dt, frame)?,
+                Mode::Flight { .. } => frame = self.flight_substep(inputs, &draw, t, dt, frame)?,
             }
+            self.tanks.advance(&draw, dt);
+            self.mass_kg = self.params.dry_mass_kg + self.tanks.total_kg();
         }
         self.time_s = time_s + step_s;
         Ok(())
@@ -154,15 +166,7 @@ impl Vehicle {
         u.aero_moment_nm + u.thrust_moment_nm + u.control_moment_nm
     }
 
-    fn mass_rate(&self, m: f64, u: &VehicleInputs) -> f64 {
-        if m > self.params.dry_mass_kg {
-            -u.propellant_flow_kg_s
-        } else {
-            0.0
-        }
-    }
-
-    fn ground_substep(&mut self, u: &VehicleInputs, t: f64, dt: f64) {
+    fn ground_substep(&mut self, u: &VehicleInputs, draw: &Draw, t: f64, dt: f64) {
         let Mode::Ground { runway, s_m, v_m_s } = self.mode else {
             return;
         };
@@ -179,7 +183,7 @@ impl Vehicle {
             } else {
                 moment / p.pitch_inertia_kg_m2
             };
-            [y[1], gf.along_n / y[4], y[3], qdot, self.mass_rate(y[4], u)]
+            [y[1], gf.along_n / y[4], y[3], qdot, -draw.total_kg_s()]
         };
         let y0 = [
             s_m,
@@ -220,6 +224,7 @@ impl Vehicle {
     fn flight_substep(
         &mut self,
         u: &VehicleInputs,
+        draw: &Draw,
         t: f64,
         dt: f64,
         start: Option<LocalFrame>,
@@ -244,7 +249,7 @@ impl Vehicle {
                 v: a,
                 theta: y.q - y.v.dot(&frame.horizontal) / y.r.norm(),
                 q: moment / p.pitch_inertia_kg_m2,
-                m: self.mass_rate(y.m, u),
+                m: -draw.total_kg_s(),
             }
         };
         let f =

@@ -170,4 +170,6 @@ pub struct GuidanceOutputs {
     pub phase: Phase,
     /// The target orbit is reached.
     pub mission_complete: bool,
+    /// Overall equivalence ratio of the engine's duct air with all its hydrogen.
+    pub duct_equivalence_ratio: f64,
 }

@@ -73,6 +73,7 @@ impl Guidance {
                 pitch_command_rad: 0.0,
                 phase: Phase::TakeoffRoll,
                 mission_complete: false,
+                duct_equivalence_ratio: params.airbreathing_equivalence_ratio,
             },
             pitch_loop: PitchController::default(),
             steering: None,
@@ -130,6 +131,10 @@ impl Guidance {
             pitch_command_rad: pitch_cmd,
             phase: self.phase,
             mission_complete: self.phase == Phase::Done,
+            // The duct fuel follows the throttle, so that an ARCC's thrust (mostly the duct's
+            // burning at ram and scram speeds) answers the throttle as a rocket's does.
+            duct_equivalence_ratio: self.params.airbreathing_equivalence_ratio
+                * throttle.clamp(0.0, 1.0),
         };
         self.steps += 1;
         Ok(self.outputs)

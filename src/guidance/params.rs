@@ -90,6 +90,11 @@ pub struct GuidanceParams {
     pub design_mixture_ratio: f64,
     /// Throttle of the orbit insertion burn (0–1]. Default 0.1.
     pub insertion_throttle: f64,
+    /// Equivalence ratio of the duct's air with all the engine's hydrogen at full throttle; the
+    /// `duct_equivalence_ratio` output is this times the throttle (an ARCC engine injects duct
+    /// fuel up to it, so its thrust follows the throttle; a pure rocket ignores it). Default 1
+    /// (stoichiometric).
+    pub airbreathing_equivalence_ratio: f64,
 }
 
 /// One degree in radians.
@@ -133,6 +138,7 @@ impl GuidanceParams {
         pitch_integral_rate_1_s: 0.3,
         max_integral_rad_s2: 0.05,
         design_mixture_ratio: 6.0,
+        airbreathing_equivalence_ratio: 1.0,
         insertion_throttle: 0.1,
     };
 }

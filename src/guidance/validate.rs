@@ -198,6 +198,11 @@ impl GuidanceParams {
             p.insertion_throttle > 0.0 && p.insertion_throttle <= 1.0,
             "must be within (0, 1]"
         );
+        crate::rule!(
+            p.airbreathing_equivalence_ratio,
+            (0.0..=4.0).contains(&p.airbreathing_equivalence_ratio),
+            "must be within 0..4"
+        );
         Ok(())
     }
 }

@@ -68,7 +68,7 @@ def test_drops_into_the_ascent_system_by_its_source_alone(tmp_path):
     """The ascent's system with `source=` changed from rocket_engine to arcc_engine passes
     `arcc check` (types, causality, units) and flies its first 20 s from the runway."""
     from conftest import ROOT
-    src = ROOT / "examples" / "master_ascent"
+    src = ROOT / "examples" / "rocket_ascent"
     ssd = (src / "SystemStructure.ssd").read_text()
     assert "rocket_engine.fmu" in ssd
     fmu_dir = (ROOT / "target" / "fmu").as_posix()

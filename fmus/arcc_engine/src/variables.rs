@@ -4,6 +4,8 @@
 
 use arcc::engine::ArccParams as P;
 
+use std::f64::consts::PI;
+
 arcc::fmi2_variables! {
     ramp_angle_rad: Real, Parameter, Fixed, "rad", start Some(P::DEFAULT.ramp_angle_rad), min 0.0, max 0.5, "Forebody compression-ramp angle";
     ramp_length_m: Real, Parameter, Fixed, "m", start Some(P::DEFAULT.ramp_length_m), min 0.0, "Forebody ramp length, nose to inlet lip";
@@ -30,7 +32,7 @@ arcc::fmi2_variables! {
     mach: Real, Input, Continuous, "", start Some(0.0), min 0.0, max 40.0, "Flight Mach number";
     ambient_pressure_pa: Real, Input, Continuous, "Pa", start Some(101325.0), min 0.0, "Ambient pressure";
     ambient_temperature_k: Real, Input, Continuous, "K", start Some(288.15), min 100.0, max 3000.0, "Ambient temperature";
-    alpha_rad: Real, Input, Continuous, "rad", start Some(0.0), min -0.7, max 0.7, "Angle of attack";
+    alpha_rad: Real, Input, Continuous, "rad", start Some(0.0), min -PI, max PI, "Angle of attack (beyond 0.7 rad the duct is taken to be closed: the rockets fire alone)";
     throttle: Real, Input, Continuous, "", start Some(0.0), min 0.0, max 1.0, "Throttle: chamber pressure over its maximum (0 = off)";
     mixture_ratio: Real, Input, Continuous, "", start Some(6.0), min 3.0, max 8.0, "Rocket oxidizer-to-fuel mass ratio O/F";
     duct_equivalence_ratio: Real, Input, Continuous, "", start Some(1.0), min 0.0, max 4.0, "Overall equivalence ratio of the air with all the hydrogen (rocket excess plus duct fuel, which is injected up to it)";

@@ -49,6 +49,7 @@ impl CoreModel for Mapping {
             blend_low_dynamic_pressure_pa, blend_high_dynamic_pressure_pa, pitch_inertia_kg_m2,
             pitch_natural_frequency_rad_s, pitch_damping_ratio, pitch_integral_rate_1_s,
             max_integral_rad_s2, design_mixture_ratio, insertion_throttle,
+            airbreathing_equivalence_ratio,
         } }
     }
 
@@ -61,7 +62,7 @@ impl CoreModel for Mapping {
     fn outputs(g: &mut Guidance, v: &mut Values) -> Result<(), ModelError> {
         arcc::write_fields! { v, g.outputs, Vr, [
             throttle, mixture_ratio, elevon_rad, control_moment_nm, pitch_command_rad,
-            mission_complete,
+            mission_complete, duct_equivalence_ratio,
         ] }
         v.set_integer(Vr::phase, g.outputs.phase.number());
         Ok(())

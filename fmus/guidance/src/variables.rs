@@ -71,4 +71,7 @@ arcc::fmi2_variables! {
     pitch_command_rad: Real, Output, Discrete, "rad", start None, "Pitch the attitude loop tracks", deps [];
     phase: Integer, Output, Discrete, "", start None, "Flight phase: 0 takeoff roll, 1 rotation, 2 climb, 3 constant-q, 4 transition, 5 rocket ascent, 6 coast, 7 insertion, 8 done", deps [];
     mission_complete: Boolean, Output, Discrete, "", start None, "The target orbit is reached", deps [];
+    // Added for the ARCC engine (at the end, so earlier value references stay)
+    airbreathing_equivalence_ratio: Real, Parameter, Fixed, "", start Some(P::DEFAULT.airbreathing_equivalence_ratio), min 0.0, max 4.0, "Equivalence ratio of the duct air with all the engine's hydrogen at full throttle (the duct_equivalence_ratio output is this times the throttle)";
+    duct_equivalence_ratio: Real, Output, Discrete, "", start None, "Overall equivalence ratio of the engine's duct air with all its hydrogen: airbreathing_equivalence_ratio times the throttle (ARCC engines; a pure rocket ignores it)", deps [];
 }

@@ -31,7 +31,7 @@ impl CoreModel for Mapping {
             dry_mass_kg, propellant_mass_kg, pitch_inertia_kg_m2, runway_friction,
             max_ground_pitch_rad, j2_enabled, max_integration_step_s, start_in_flight,
             initial_altitude_m, initial_speed_m_s, initial_flight_path_angle_rad,
-            initial_heading_rad, initial_pitch_rad,
+            initial_heading_rad, initial_pitch_rad, lox_mass_kg, lh2_mass_kg, density_scale,
         } }
     }
 
@@ -49,6 +49,7 @@ impl CoreModel for Mapping {
             periapsis_altitude_m, inclination_rad, specific_energy_j_kg, load_factor,
             position_eci_x_m, position_eci_y_m, position_eci_z_m, velocity_eci_x_m_s,
             velocity_eci_y_m_s, velocity_eci_z_m_s, on_ground, propellant_exhausted,
+            lox_remaining_kg, lh2_remaining_kg,
         ] }
         Ok(())
     }
@@ -56,7 +57,7 @@ impl CoreModel for Mapping {
     fn step(vehicle: &mut Vehicle, v: &Values, time_s: f64, step_s: f64) -> Result<(), ModelError> {
         let u = arcc::read_fields! { v, Vr, VehicleInputs {
             thrust_axial_n, thrust_normal_n, thrust_moment_nm, lift_n, drag_n, aero_moment_nm,
-            control_moment_nm, propellant_flow_kg_s,
+            control_moment_nm, propellant_flow_kg_s, lox_flow_kg_s, lh2_flow_kg_s,
         } };
         Ok(vehicle.step(&u, time_s, step_s)?)
     }

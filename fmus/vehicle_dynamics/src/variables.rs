@@ -31,7 +31,7 @@ arcc::fmi2_variables! {
     drag_n: Real, Input, Continuous, "N", start Some(0.0), "Drag, opposite the Earth-relative velocity";
     aero_moment_nm: Real, Input, Continuous, "N.m", start Some(0.0), "Aerodynamic pitching moment about the c.g.";
     control_moment_nm: Real, Input, Continuous, "N.m", start Some(0.0), "Reaction-control pitching moment";
-    propellant_flow_kg_s: Real, Input, Continuous, "kg/s", start Some(0.0), min 0.0, "Propellant mass flow leaving the vehicle";
+    propellant_flow_kg_s: Real, Input, Continuous, "kg/s", start Some(0.0), min 0.0, "Propellant mass flow leaving the vehicle; ignored when lox_flow_kg_s or lh2_flow_kg_s is positive, else drawn from the tanks in proportion to their contents";
     // Outputs (no direct feedthrough: every output depends on the state only)
     altitude_m: Real, Output, Continuous, "m", start None, "Geodetic altitude above WGS-84", deps [];
     latitude_rad: Real, Output, Continuous, "rad", start None, "Geodetic latitude", deps [];
@@ -64,5 +64,13 @@ arcc::fmi2_variables! {
     velocity_eci_y_m_s: Real, Output, Continuous, "m/s", start None, "ECI velocity y", deps [];
     velocity_eci_z_m_s: Real, Output, Continuous, "m/s", start None, "ECI velocity z", deps [];
     on_ground: Boolean, Output, Discrete, "", start None, "Rolling on the runway", deps [];
-    propellant_exhausted: Boolean, Output, Discrete, "", start None, "The usable propellant is used up", deps [];
+    propellant_exhausted: Boolean, Output, Discrete, "", start None, "The usable propellant is used up: either tank is empty", deps [];
+    // Added with the separate tanks (at the end, so earlier value references stay)
+    lox_mass_kg: Real, Parameter, Fixed, "kg", start Some(P::DEFAULT.lox_mass_kg), min 0.0, "LOX load; with lh2_mass_kg the tanks are separate and must add up to propellant_mass_kg (both 0: one common tank)";
+    lh2_mass_kg: Real, Parameter, Fixed, "kg", start Some(P::DEFAULT.lh2_mass_kg), min 0.0, "LH2 load; see lox_mass_kg";
+    density_scale: Real, Parameter, Fixed, "", start Some(P::DEFAULT.density_scale), min 0.1, max 10.0, "Factor on the USSA 1976 density and pressure (temperature kept), for dispersion studies";
+    lox_flow_kg_s: Real, Input, Continuous, "kg/s", start Some(0.0), min 0.0, "LOX flow leaving the vehicle (drawn from the LOX tank)";
+    lh2_flow_kg_s: Real, Input, Continuous, "kg/s", start Some(0.0), min 0.0, "LH2 flow leaving the vehicle (drawn from the LH2 tank)";
+    lox_remaining_kg: Real, Output, Continuous, "kg", start None, "LOX left (0 with a common tank)", deps [];
+    lh2_remaining_kg: Real, Output, Continuous, "kg", start None, "LH2 left (0 with a common tank)", deps [];
 }

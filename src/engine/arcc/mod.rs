@@ -82,6 +82,10 @@ pub struct ArccInputs {
     pub duct_equivalence_ratio: f64,
 }
 
+/// Largest angle of attack at which the duct takes air (rad): 0.7 rad = 40°, beyond the
+/// oblique-shock attachment of the ramp (and beyond the vehicle's flight envelope in air).
+pub const MAX_INLET_ALPHA_RAD: f64 = 0.7;
+
 /// The engine: its geometry and the rockets' table.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct ArccEngine {
@@ -152,7 +156,12 @@ impl ArccEngine {
         // low speed the ejector pumps its own air whatever q.
         // Beyond the species data behind the ramp shock (above about M 20 at high α, 6000 K)
         // the duct cannot be modelled and is taken to be closed: the rockets fire alone.
-        let inl = if (x.mach > 1.0 && q < p.airbreathing_q_min_pa) || p_inf < 1.0 {
+        // An inlet at more than 40° (0.7 rad) to the flow, as in a vacuum attitude turn, is
+        // not modelled and is taken to be closed as well.
+        let inl = if (x.mach > 1.0 && q < p.airbreathing_q_min_pa)
+            || p_inf < 1.0
+            || x.alpha_rad.abs() > MAX_INLET_ALPHA_RAD
+        {
             None
         } else {
             inlet::inlet(p, &fs, self.air).ok()
@@ -295,8 +304,8 @@ fn check_inputs(x: &ArccInputs) -> Result<(), crate::validation::InvalidValue> {
     require(
         "alpha_rad",
         x.alpha_rad,
-        x.alpha_rad.abs() <= 0.7,
-        "must be within ±0.7 rad",
+        x.alpha_rad.abs() <= std::f64::consts::PI,
+        "must be within ±π rad",
     )?;
     require(
         "throttle",
