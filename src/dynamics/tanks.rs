@@ -15,6 +15,10 @@
 use super::params::VehicleInputs;
 use serde::{Deserialize, Serialize};
 
+/// A tank holding less than this is empty (kg): 1 g, far below any draw over a step, so that
+/// the rounding of the last draw cannot leave a tank "not quite empty" for ever.
+pub const EMPTY_KG: f64 = 1e-3;
+
 /// What the tanks hold (kg).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Tanks {
@@ -74,9 +78,9 @@ impl Tanks {
     /// True when either tank (or the common one) is empty.
     pub fn exhausted(&self) -> bool {
         if self.separate {
-            self.lox_kg <= 0.0 || self.lh2_kg <= 0.0
+            self.lox_kg < EMPTY_KG || self.lh2_kg < EMPTY_KG
         } else {
-            self.common_kg <= 0.0
+            self.common_kg < EMPTY_KG
         }
     }
 
