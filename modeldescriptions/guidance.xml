@@ -93,7 +93,10 @@
     <!-- 61 --><ScalarVariable name="phase" valueReference="60" description="Flight phase: 0 takeoff roll, 1 rotation, 2 climb, 3 constant-q, 4 transition, 5 rocket ascent, 6 coast, 7 insertion, 8 done" causality="output" variability="discrete" initial="calculated"><Integer/></ScalarVariable>
     <!-- 62 --><ScalarVariable name="mission_complete" valueReference="61" description="The target orbit is reached" causality="output" variability="discrete" initial="calculated"><Boolean/></ScalarVariable>
     <!-- 63 --><ScalarVariable name="airbreathing_equivalence_ratio" valueReference="62" description="Equivalence ratio of the duct air with all the engine's hydrogen at full throttle (the duct_equivalence_ratio output is this times the throttle)" causality="parameter" variability="fixed" initial="exact"><Real min="0" max="4" start="1"/></ScalarVariable>
-    <!-- 64 --><ScalarVariable name="duct_equivalence_ratio" valueReference="63" description="Overall equivalence ratio of the engine's duct air with all its hydrogen: airbreathing_equivalence_ratio times the throttle (ARCC engines; a pure rocket ignores it)" causality="output" variability="discrete" initial="calculated"><Real/></ScalarVariable>
+    <!-- 64 --><ScalarVariable name="airbreathing_rocket_throttle" valueReference="63" description="Factor on the rockets' throttle in the constant-q climb and transition from airbreathing_rocket_mach on (the duct fuel keeps the full command)" causality="parameter" variability="fixed" initial="exact"><Real min="1e-6" max="1" start="1"/></ScalarVariable>
+    <!-- 65 --><ScalarVariable name="airbreathing_rocket_mach" valueReference="64" description="Mach number from which airbreathing_rocket_throttle applies" causality="parameter" variability="fixed" initial="exact"><Real min="0" start="3"/></ScalarVariable>
+    <!-- 66 --><ScalarVariable name="thrust_normal_n" valueReference="65" description="Engine force along body z, upward (an ARCC's nozzle ramp), counted with the lift by the flight-path law" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
+    <!-- 67 --><ScalarVariable name="duct_equivalence_ratio" valueReference="66" description="Overall equivalence ratio of the engine's duct air with all its hydrogen: airbreathing_equivalence_ratio times the throttle (ARCC engines; a pure rocket ignores it)" causality="output" variability="discrete" initial="calculated"><Real/></ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -104,7 +107,7 @@
       <Unknown index="60" dependencies=""/>
       <Unknown index="61" dependencies=""/>
       <Unknown index="62" dependencies=""/>
-      <Unknown index="64" dependencies=""/>
+      <Unknown index="67" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="56"/>
@@ -114,7 +117,7 @@
       <Unknown index="60"/>
       <Unknown index="61"/>
       <Unknown index="62"/>
-      <Unknown index="64"/>
+      <Unknown index="67"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -42,12 +42,12 @@ fn val_takeoff_system_conserves_mass() {
     assert!(t.rows.last().unwrap()[2] > 0.0 && t.rows[0][2].abs() < 1e-6);
 }
 
-/// The four-FMU wirings of examples/master_ascent (ARCC: 45 links, the split propellant flows,
+/// The four-FMU wirings of examples/master_ascent (ARCC: 46 links, the split propellant flows,
 /// the duct's equivalence ratio and the jet-interference inputs) and examples/rocket_ascent
 /// (41) load, pass every check and step.
 #[test]
 fn regress_four_fmu_ascent_wiring_runs() {
-    for (system, links) in [("master_ascent", 45), ("rocket_ascent", 41)] {
+    for (system, links) in [("master_ascent", 46), ("rocket_ascent", 41)] {
         wiring_runs(system, links);
     }
 }

@@ -90,6 +90,10 @@ pub struct GuidanceInputs {
     pub thrust_axial_n: f64,
     /// Engine air mass flow (kg/s).
     pub air_flow_kg_s: f64,
+    /// Engine force along body z, upward (N): an ARCC's external-nozzle ramp pressure, which
+    /// the flight-path law counts with the lift.
+    #[serde(default)]
+    pub thrust_normal_n: f64,
 }
 
 impl GuidanceInputs {
@@ -114,6 +118,7 @@ impl GuidanceInputs {
             "specific_impulse_s" => &mut self.specific_impulse_s,
             "thrust_axial_n" => &mut self.thrust_axial_n,
             "air_flow_kg_s" => &mut self.air_flow_kg_s,
+            "thrust_normal_n" => &mut self.thrust_normal_n,
             "on_ground" => {
                 self.on_ground = value != 0.0;
                 return Ok(());
@@ -145,6 +150,7 @@ impl GuidanceInputs {
             ("specific_impulse_s", self.specific_impulse_s),
             ("thrust_axial_n", self.thrust_axial_n),
             ("air_flow_kg_s", self.air_flow_kg_s),
+            ("thrust_normal_n", self.thrust_normal_n),
         ];
         match fields.iter().find(|(_, v)| !v.is_finite()) {
             Some(&(name, value)) => Err(GuidanceError::Input { name, value }),

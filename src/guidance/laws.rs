@@ -22,6 +22,8 @@ pub struct AirState {
     pub mass_kg: f64,
     /// Thrust now (N).
     pub thrust_n: f64,
+    /// Engine force along body z, upward (N).
+    pub thrust_normal_n: f64,
     /// Altitude (m).
     pub altitude_m: f64,
 }
@@ -36,14 +38,15 @@ pub fn alpha_limit_rad(p: &GuidanceParams, s: &AirState) -> f64 {
 
 /// Flight-path control: the pitch that turns the flight path toward `gamma_cmd_rad` at the
 /// rate k_γ (γ_cmd − γ), from the normal force balance
-/// m V γ̇ = (q S CLα + T) α − m (g − V²/r) cos γ solved for α, then limited.
+/// m V γ̇ = (q S CLα + T) α + F_n − m (g − V²/r) cos γ solved for α, then limited, where F_n
+/// is the engine's own normal force (an ARCC's nozzle ramp).
 /// Returns (pitch command, angle of attack command).
 pub fn flight_path_pitch(p: &GuidanceParams, s: &AirState, gamma_cmd_rad: f64) -> (f64, f64) {
     let v = s.speed_m_s.max(30.0);
     let r = EQUATORIAL_RADIUS_M + s.altitude_m;
     let g_eff = GM_M3_S2 / (r * r) - v * v / r;
     let gamma_dot = p.flight_path_gain_1_s * (gamma_cmd_rad - s.gamma_rad);
-    let normal_n = s.mass_kg * (v * gamma_dot + g_eff * s.gamma_rad.cos());
+    let normal_n = s.mass_kg * (v * gamma_dot + g_eff * s.gamma_rad.cos()) - s.thrust_normal_n;
     let per_rad = s.q_pa * p.lift_slope_area_m2_rad + s.thrust_n.max(0.0);
     let lim = alpha_limit_rad(p, s);
     let alpha = if per_rad > 1.0 {

@@ -56,6 +56,14 @@ pub struct Guidance {
     pub insertion_ascending: Option<bool>,
     /// The step count so far.
     pub steps: u64,
+    /// The thrust command of the last step, 0–1, before `airbreathing_rocket_throttle`: what
+    /// the thrust is a fraction of (the full-thrust estimate divides by it).
+    #[serde(default = "one")]
+    pub thrust_command: f64,
+}
+
+fn one() -> f64 {
+    1.0
 }
 
 impl Guidance {
@@ -87,6 +95,7 @@ impl Guidance {
             frozen_pitch_rad: None,
             insertion_ascending: None,
             steps: 0,
+            thrust_command: 1.0,
         })
     }
 
@@ -123,8 +132,17 @@ impl Guidance {
             inp.dynamic_pressure_pa,
             step_s,
         );
+        let throttle = throttle.clamp(0.0, 1.0);
+        self.thrust_command = throttle;
+        let breathing = matches!(self.phase, Phase::ConstantQ | Phase::Transition)
+            && inp.mach >= self.params.airbreathing_rocket_mach;
+        let rockets = if breathing {
+            self.params.airbreathing_rocket_throttle
+        } else {
+            1.0
+        };
         self.outputs = GuidanceOutputs {
-            throttle: throttle.clamp(0.0, 1.0),
+            throttle: throttle * rockets,
             mixture_ratio: self.params.design_mixture_ratio,
             elevon_rad: cmd.elevon_rad,
             control_moment_nm: cmd.control_moment_nm,
@@ -133,8 +151,7 @@ impl Guidance {
             mission_complete: self.phase == Phase::Done,
             // The duct fuel follows the throttle, so that an ARCC's thrust (mostly the duct's
             // burning at ram and scram speeds) answers the throttle as a rocket's does.
-            duct_equivalence_ratio: self.params.airbreathing_equivalence_ratio
-                * throttle.clamp(0.0, 1.0),
+            duct_equivalence_ratio: self.params.airbreathing_equivalence_ratio * throttle,
         };
         self.steps += 1;
         Ok(self.outputs)
@@ -148,7 +165,7 @@ impl Guidance {
     }
 
     fn update_estimates(&mut self, inp: &GuidanceInputs, step_s: f64) {
-        let throttle = self.outputs.throttle;
+        let throttle = self.thrust_command;
         if throttle > 0.02 && inp.thrust_axial_n > 0.0 {
             self.full_thrust_n = inp.thrust_axial_n / throttle;
         }

@@ -95,6 +95,13 @@ pub struct GuidanceParams {
     /// fuel up to it, so its thrust follows the throttle; a pure rocket ignores it). Default 1
     /// (stoichiometric).
     pub airbreathing_equivalence_ratio: f64,
+    /// Factor on the rockets' throttle in the constant-q climb and the transition from
+    /// `airbreathing_rocket_mach` on, while the duct fuel keeps following the full command:
+    /// at ram and scram speeds an ARCC's duct burns the air at a far higher specific impulse
+    /// than its rockets give. Default 1 (the rockets follow the command, as a pure rocket).
+    pub airbreathing_rocket_throttle: f64,
+    /// Mach number from which `airbreathing_rocket_throttle` applies. Default 3.
+    pub airbreathing_rocket_mach: f64,
 }
 
 /// One degree in radians.
@@ -139,6 +146,8 @@ impl GuidanceParams {
         max_integral_rad_s2: 0.05,
         design_mixture_ratio: 6.0,
         airbreathing_equivalence_ratio: 1.0,
+        airbreathing_rocket_throttle: 1.0,
+        airbreathing_rocket_mach: 3.0,
         insertion_throttle: 0.1,
     };
 }

@@ -86,6 +86,7 @@ impl Context {
                 q_pa: inp.dynamic_pressure_pa,
                 mass_kg: mass,
                 thrust_n: inp.thrust_axial_n,
+                thrust_normal_n: inp.thrust_normal_n,
                 altitude_m: inp.altitude_m,
             },
             r_p_m: EQUATORIAL_RADIUS_M + p.target_periapsis_altitude_m,

@@ -203,6 +203,16 @@ impl GuidanceParams {
             (0.0..=4.0).contains(&p.airbreathing_equivalence_ratio),
             "must be within 0..4"
         );
+        crate::rule!(
+            p.airbreathing_rocket_throttle,
+            p.airbreathing_rocket_throttle > 0.0 && p.airbreathing_rocket_throttle <= 1.0,
+            "must be within (0, 1]"
+        );
+        crate::rule!(
+            p.airbreathing_rocket_mach,
+            p.airbreathing_rocket_mach >= 0.0,
+            "must not be negative"
+        );
         Ok(())
     }
 }

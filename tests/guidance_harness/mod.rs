@@ -133,6 +133,7 @@ pub fn guidance_inputs(nav: &Navigation, thrust_n: f64, isp_s: f64) -> GuidanceI
         specific_impulse_s: isp_s,
         thrust_axial_n: thrust_n,
         air_flow_kg_s: 0.0,
+        thrust_normal_n: 0.0,
     }
 }
 

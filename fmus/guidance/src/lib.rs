@@ -20,7 +20,7 @@ pub fn inputs(v: &Values) -> GuidanceInputs {
         altitude_m, speed_m_s, flight_path_angle_rad, pitch_rad, pitch_rate_rad_s, mach,
         dynamic_pressure_pa, ambient_temperature_k, mass_kg, position_eci_x_m, position_eci_y_m,
         position_eci_z_m, velocity_eci_x_m_s, velocity_eci_y_m_s, velocity_eci_z_m_s, on_ground,
-        specific_impulse_s, thrust_axial_n, air_flow_kg_s,
+        specific_impulse_s, thrust_axial_n, air_flow_kg_s, thrust_normal_n,
     } }
 }
 
@@ -49,7 +49,7 @@ impl CoreModel for Mapping {
             blend_low_dynamic_pressure_pa, blend_high_dynamic_pressure_pa, pitch_inertia_kg_m2,
             pitch_natural_frequency_rad_s, pitch_damping_ratio, pitch_integral_rate_1_s,
             max_integral_rad_s2, design_mixture_ratio, insertion_throttle,
-            airbreathing_equivalence_ratio,
+            airbreathing_equivalence_ratio, airbreathing_rocket_throttle, airbreathing_rocket_mach,
         } }
     }
 

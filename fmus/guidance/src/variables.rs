@@ -73,5 +73,8 @@ arcc::fmi2_variables! {
     mission_complete: Boolean, Output, Discrete, "", start None, "The target orbit is reached", deps [];
     // Added for the ARCC engine (at the end, so earlier value references stay)
     airbreathing_equivalence_ratio: Real, Parameter, Fixed, "", start Some(P::DEFAULT.airbreathing_equivalence_ratio), min 0.0, max 4.0, "Equivalence ratio of the duct air with all the engine's hydrogen at full throttle (the duct_equivalence_ratio output is this times the throttle)";
+    airbreathing_rocket_throttle: Real, Parameter, Fixed, "", start Some(P::DEFAULT.airbreathing_rocket_throttle), min 1.0e-6, max 1.0, "Factor on the rockets' throttle in the constant-q climb and transition from airbreathing_rocket_mach on (the duct fuel keeps the full command)";
+    airbreathing_rocket_mach: Real, Parameter, Fixed, "", start Some(P::DEFAULT.airbreathing_rocket_mach), min 0.0, "Mach number from which airbreathing_rocket_throttle applies";
+    thrust_normal_n: Real, Input, Continuous, "N", start Some(0.0), "Engine force along body z, upward (an ARCC's nozzle ramp), counted with the lift by the flight-path law";
     duct_equivalence_ratio: Real, Output, Discrete, "", start None, "Overall equivalence ratio of the engine's duct air with all its hydrogen: airbreathing_equivalence_ratio times the throttle (ARCC engines; a pure rocket ignores it)", deps [];
 }
