@@ -58,6 +58,7 @@
     <!-- 33 --><ScalarVariable name="jet_interference_factor" valueReference="32" description="Share of the plume boundary pressure felt on the nozzle ramp" causality="parameter" variability="fixed" initial="exact"><Real min="0" start="0.5"/></ScalarVariable>
     <!-- 34 --><ScalarVariable name="wall_temperature_max_k" valueReference="33" description="Highest wall temperature of the radiation-cooled skin" causality="parameter" variability="fixed" initial="exact"><Real unit="K" min="1" start="1500"/></ScalarVariable>
     <!-- 35 --><ScalarVariable name="cg_m" valueReference="34" description="Centre of gravity, aft of the nose" causality="parameter" variability="fixed" initial="exact"><Real unit="m" min="0" start="41.5"/></ScalarVariable>
+    <!-- 36 --><ScalarVariable name="drag_scale" valueReference="35" description="Factor on the drag and its coefficient (dispersion studies)" causality="parameter" variability="fixed" initial="exact"><Real min="0.1" max="10" start="1"/></ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>

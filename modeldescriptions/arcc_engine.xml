@@ -84,6 +84,8 @@
     <!-- 60 --><ScalarVariable name="station_e_pressure_pa" valueReference="59" description="Static pressure at station e (end of the external expansion)" causality="output" variability="continuous" initial="calculated"><Real unit="Pa"/></ScalarVariable>
     <!-- 61 --><ScalarVariable name="station_e_temperature_k" valueReference="60" description="Static temperature at station e (end of the external expansion)" causality="output" variability="continuous" initial="calculated"><Real unit="K"/></ScalarVariable>
     <!-- 62 --><ScalarVariable name="station_e_mach" valueReference="61" description="Mach number at station e (end of the external expansion)" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 63 --><ScalarVariable name="thrust_scale" valueReference="62" description="Factor on the thrust, forces and moment (dispersion studies; the flows follow thrust over Isp)" causality="parameter" variability="fixed" initial="exact"><Real min="0.5" max="2" start="1"/></ScalarVariable>
+    <!-- 64 --><ScalarVariable name="isp_scale" valueReference="63" description="Factor on the specific impulse (dispersion studies: the propellant flows are divided by it)" causality="parameter" variability="fixed" initial="exact"><Real min="0.5" max="2" start="1"/></ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>

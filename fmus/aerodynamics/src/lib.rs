@@ -38,7 +38,14 @@ impl CoreModel for Mapping {
         } }
     }
 
-    fn build(p: &Vehicle, _: &Values, _: f64) -> Result<Aerodynamics, ModelError> {
+    fn build(p: &Vehicle, v: &Values, _: f64) -> Result<Aerodynamics, ModelError> {
+        let x = v.real(Vr::drag_scale);
+        arcc::validation::require(
+            "drag_scale",
+            x,
+            (0.1..=10.0).contains(&x),
+            "must be within 0.1..10",
+        )?;
         Ok(Aerodynamics::new(*p)?)
     }
 
@@ -57,14 +64,15 @@ impl CoreModel for Mapping {
         } };
         let k = aero.evaluate(&cond)?;
         let f = aero.forces(&k, v.real(Vr::dynamic_pressure_pa))?;
-        arcc::write_fields! { v, f, Vr, [
-            lift_n, drag_n,
-        ] }
+        // The drag dispersion factor (1 unless a study sets it) on the drag alone.
+        let drag_scale = v.real(Vr::drag_scale);
+        v.set_real(Vr::lift_n, f.lift_n);
+        v.set_real(Vr::drag_n, f.drag_n * drag_scale);
         v.set_real(Vr::aero_moment_nm, f.moment_nm);
         v.set_real(Vr::lift_coefficient, k.cl);
-        v.set_real(Vr::drag_coefficient, k.cd);
+        v.set_real(Vr::drag_coefficient, k.cd * drag_scale);
         v.set_real(Vr::moment_coefficient, k.cm);
-        v.set_real(Vr::lift_to_drag, k.lift_to_drag());
+        v.set_real(Vr::lift_to_drag, k.lift_to_drag() / drag_scale);
         Ok(())
     }
 }

@@ -39,4 +39,6 @@ arcc::fmi2_variables! {
     jet_interference_factor: Real, Parameter, Fixed, "", start Some(P::DEFAULT.jet_interference_factor), min 0.0, "Share of the plume boundary pressure felt on the nozzle ramp";
     wall_temperature_max_k: Real, Parameter, Fixed, "K", start Some(P::DEFAULT.wall_temperature_max_k), min 1.0, "Highest wall temperature of the radiation-cooled skin";
     cg_m: Real, Parameter, Fixed, "m", start Some(P::DEFAULT.cg_m), min 0.0, "Centre of gravity, aft of the nose";
+    // Dispersion factor (at the end, so earlier value references stay)
+    drag_scale: Real, Parameter, Fixed, "", start Some(1.0), min 0.1, max 10.0, "Factor on the drag and its coefficient (dispersion studies)";
 }

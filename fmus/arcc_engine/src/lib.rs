@@ -39,7 +39,14 @@ impl CoreModel for Mapping {
         } }
     }
 
-    fn build(p: &ArccParams, _: &Values, _: f64) -> Result<(ArccEngine, Warm), ModelError> {
+    fn build(p: &ArccParams, v: &Values, _: f64) -> Result<(ArccEngine, Warm), ModelError> {
+        for (name, vr) in [
+            ("thrust_scale", Vr::thrust_scale),
+            ("isp_scale", Vr::isp_scale),
+        ] {
+            let x = v.real(vr);
+            arcc::validation::require(name, x, (0.5..=2.0).contains(&x), "must be within 0.5..2")?;
+        }
         Ok((ArccEngine::new(*p)?, Warm::default()))
     }
 
@@ -59,7 +66,9 @@ impl CoreModel for Mapping {
             mixture_ratio: v.real(Vr::mixture_ratio),
             duct_equivalence_ratio: v.real(Vr::duct_equivalence_ratio),
         };
-        let o = engine.evaluate(&x, warm)?;
+        let o = engine
+            .evaluate(&x, warm)?
+            .dispersed(v.real(Vr::thrust_scale), v.real(Vr::isp_scale));
         arcc::write_fields! { v, o, Vr, [
             thrust_axial_n, thrust_normal_n, thrust_moment_nm, propellant_flow_kg_s, lox_flow_kg_s,
             lh2_flow_kg_s, air_flow_kg_s, specific_impulse_s, thrust_augmentation,

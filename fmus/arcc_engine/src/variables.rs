@@ -69,4 +69,7 @@ arcc::fmi2_variables! {
     station_e_pressure_pa: Real, Output, Continuous, "Pa", start None, "Static pressure at station e (end of the external expansion)", deps [mach, ambient_pressure_pa, ambient_temperature_k, alpha_rad, throttle, mixture_ratio, duct_equivalence_ratio, propellant_exhausted];
     station_e_temperature_k: Real, Output, Continuous, "K", start None, "Static temperature at station e (end of the external expansion)", deps [mach, ambient_pressure_pa, ambient_temperature_k, alpha_rad, throttle, mixture_ratio, duct_equivalence_ratio, propellant_exhausted];
     station_e_mach: Real, Output, Continuous, "", start None, "Mach number at station e (end of the external expansion)", deps [mach, ambient_pressure_pa, ambient_temperature_k, alpha_rad, throttle, mixture_ratio, duct_equivalence_ratio, propellant_exhausted];
+    // Dispersion factors (at the end, so earlier value references stay)
+    thrust_scale: Real, Parameter, Fixed, "", start Some(1.0), min 0.5, max 2.0, "Factor on the thrust, forces and moment (dispersion studies; the flows follow thrust over Isp)";
+    isp_scale: Real, Parameter, Fixed, "", start Some(1.0), min 0.5, max 2.0, "Factor on the specific impulse (dispersion studies: the propellant flows are divided by it)";
 }

@@ -109,6 +109,24 @@ pub struct ArccOutputs {
 }
 
 impl ArccOutputs {
+    /// The outputs of an engine whose thrust is `thrust_scale` and whose specific impulse is
+    /// `isp_scale` times this one's (dispersion studies): the forces and moment scale with the
+    /// thrust, the propellant flows with thrust over Isp; the states are kept.
+    pub fn dispersed(mut self, thrust_scale: f64, isp_scale: f64) -> Self {
+        let flow = thrust_scale / isp_scale;
+        self.thrust_axial_n *= thrust_scale;
+        self.thrust_normal_n *= thrust_scale;
+        self.thrust_moment_nm *= thrust_scale;
+        self.ramp_axial_n *= thrust_scale;
+        self.specific_thrust_air_n_s_kg *= thrust_scale;
+        self.thrust_augmentation *= thrust_scale;
+        self.propellant_flow_kg_s *= flow;
+        self.lox_flow_kg_s *= flow;
+        self.lh2_flow_kg_s *= flow;
+        self.specific_impulse_s *= isp_scale;
+        self
+    }
+
     /// The engine off: no thrust, no flow.
     pub fn off() -> Self {
         Self {
