@@ -49,17 +49,45 @@ const MARGIN_WEIGHT: f64 = 100.0;
 /// moves the unknowns by 1e-4–1e-3 of their value; brent_near doubles it as needed.
 const WARM_STEP: f64 = 1e-4;
 
+/// Where a closure's search starts: the previous call's unknown, or the linear extrapolation
+/// of the last two, with the half-width of the first bracket.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Hint {
+    /// The first guess.
+    pub guess: f64,
+    /// Half-width of the first bracket around it.
+    pub step: f64,
+}
+
+impl Hint {
+    /// From the last unknown and the one before it (same phase, consecutive calls): the
+    /// extrapolation u₁ + (u₁ − u₀), searched within a tenth of the last change (the
+    /// unknowns move smoothly along a trajectory; brent_near widens the bracket as needed).
+    pub fn from_history(last: f64, before: Option<f64>) -> Self {
+        match before {
+            Some(u0) if (last - u0).abs() < 1e-2 * last.abs() => Hint {
+                guess: 2.0 * last - u0,
+                step: (0.1 * (last - u0).abs()).max(1e-9 * last.abs()),
+            },
+            _ => Hint {
+                guess: last,
+                step: WARM_STEP * last.abs(),
+            },
+        }
+    }
+}
+
 /// The root of `residual` near `hint` within `[lo, hi]` when a hint is given and a sign change
 /// is found near it; `None` sends the caller to its full-bracket search.
 fn near_root(
     residual: &mut impl FnMut(f64) -> f64,
-    hint: Option<f64>,
+    hint: Option<Hint>,
     lo: f64,
     hi: f64,
     tol: f64,
 ) -> Option<f64> {
-    let g = hint.filter(|g| *g > lo && *g < hi)?;
-    let r = crate::numerics::brent_near(residual, g, WARM_STEP * g, lo, hi, tol, MAX_ITER);
+    let h = hint.filter(|h| h.guess > lo && h.guess < hi)?;
+    let r = crate::numerics::brent_near(residual, h.guess, h.step, lo, hi, tol, MAX_ITER);
     r.ok().map(|r| r.x)
 }
 
@@ -125,7 +153,7 @@ pub fn ram(
     d: &DuctInputs,
     inlet: &InletState,
     warm: &mut ExitWarm,
-    hint: Option<f64>,
+    hint: Option<Hint>,
 ) -> Result<Option<Closed>, ArccError> {
     let Some(s) = inlet.started else {
         return Ok(None);
@@ -216,7 +244,7 @@ pub fn ejector(
     inlet: &InletState,
     p_inf_pa: f64,
     warm: &mut ExitWarm,
-    hint: Option<f64>,
+    hint: Option<Hint>,
 ) -> Result<Option<Closed>, ArccError> {
     let p0 = inlet.p0_unstarted_pa;
     // Upper bound of the air flow: what the duct can pass beside the struts at all (sonic

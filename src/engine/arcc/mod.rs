@@ -104,6 +104,10 @@ pub struct Warm {
     /// The closure's unknown in that phase (see [`cycle::Closed::unknown`]): the next call
     /// in the same phase searches near it first.
     pub unknown: Option<f64>,
+    /// The unknown of the call before that one, in the same phase: with `unknown`, the
+    /// linear extrapolation the next search starts from.
+    #[serde(default)]
+    pub unknown_before: Option<f64>,
     /// The burner exit's equilibrium and speeds, to start the next one from.
     #[serde(skip)]
     pub burner: ExitWarm,
@@ -137,6 +141,7 @@ impl ArccEngine {
         if x.throttle <= 0.0 {
             warm.phase = None;
             warm.unknown = None;
+            warm.unknown_before = None;
             return Ok(ArccOutputs::off());
         }
         let pc = (x.throttle * p.chamber_pressure_max_pa).max(p.chamber_pressure_min_pa);
@@ -193,7 +198,10 @@ impl ArccEngine {
                 if ph == OperatingPhase::Ejector && found.is_some() {
                     break; // a ram fallback beats the ejector
                 }
-                let hint = warm.unknown.filter(|_| warm.phase == Some(ph));
+                let hint = (warm.phase == Some(ph))
+                    .then_some(warm.unknown)
+                    .flatten()
+                    .map(|u| cycle::Hint::from_history(u, warm.unknown_before));
                 let eq = &mut warm.burner;
                 let r = match ph {
                     OperatingPhase::Scram => cycle::scram(&d, &inl, eq),
@@ -218,7 +226,13 @@ impl ArccEngine {
         let Some((c, inl)) = closed else {
             warm.phase = Some(OperatingPhase::Rocket);
             warm.unknown = None;
+            warm.unknown_before = None;
             return Ok(self.rocket(&prim, x, rockets_alone));
+        };
+        warm.unknown_before = if warm.phase == Some(c.phase) {
+            warm.unknown
+        } else {
+            None
         };
         warm.phase = Some(c.phase);
         warm.unknown = Some(c.unknown);

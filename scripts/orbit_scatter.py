@@ -1,0 +1,60 @@
+#!/usr/bin/env python3
+"""The scatter of insertion orbits of an `arcc sweep` summary (reported
+`vehicle_dynamics.periapsis_altitude_m` and `vehicle_dynamics.apoapsis_altitude_m`), as SVG,
+with the acceptance box of the Monte Carlo requirement (100 +- 5 km x 400 +- 15 km).
+Prints the runs outside the box or not ended on mission_complete, with why.
+
+    python3 scripts/orbit_scatter.py SUMMARY.csv OUT.svg
+
+Standard library only.
+"""
+
+import csv
+import sys
+
+PE, AP = "vehicle_dynamics.periapsis_altitude_m", "vehicle_dynamics.apoapsis_altitude_m"
+
+
+def main():
+    if len(sys.argv) != 3:
+        sys.exit("usage: orbit_scatter.py SUMMARY.csv OUT.svg")
+    rows = list(csv.DictReader(open(sys.argv[1], newline="")))
+    if not rows or PE not in rows[0]:
+        sys.exit(f"{sys.argv[1]}: no {PE} column (report it in the sweep)")
+    pts, bad = [], []
+    for r in rows:
+        pe, ap = float(r[PE]) / 1e3, float(r[AP]) / 1e3
+        reason = r.get("stop_reason", "")
+        inside = abs(pe - 100) <= 5 and abs(ap - 400) <= 15 and "mission_complete" in reason
+        pts.append((pe, ap, inside))
+        if not inside:
+            bad.append((r.get("run", "?"), pe, ap, reason))
+    x0, x1, y0, y1 = 90.0, 110.0, 370.0, 430.0
+    w, h, m = 520, 420, 60
+    sx = lambda x: m + (min(max(x, x0), x1) - x0) / (x1 - x0) * w
+    sy = lambda y: m + h - (min(max(y, y0), y1) - y0) / (y1 - y0) * h
+    s = [f'<svg xmlns="http://www.w3.org/2000/svg" width="{w + 2 * m}" height="{h + 2 * m}" font-family="sans-serif">',
+         f'<rect width="{w + 2 * m}" height="{h + 2 * m}" fill="white"/>',
+         f'<text x="{m + w / 2}" y="30" text-anchor="middle" font-size="14">Insertion orbits of {len(rows)} runs '
+         f'({len(rows) - len(bad)} within 100 +- 5 x 400 +- 15 km)</text>',
+         f'<rect x="{m}" y="{m}" width="{w}" height="{h}" fill="none" stroke="#444"/>',
+         f'<rect x="{sx(95):.1f}" y="{sy(415):.1f}" width="{sx(105) - sx(95):.1f}" height="{sy(385) - sy(415):.1f}" '
+         f'fill="#e8f3e8" stroke="#4a4" stroke-dasharray="4,3"/>']
+    for i in range(5):
+        xv, yv = x0 + i * (x1 - x0) / 4, y0 + i * (y1 - y0) / 4
+        s.append(f'<text x="{sx(xv):.1f}" y="{m + h + 18}" text-anchor="middle" font-size="11">{xv:g}</text>')
+        s.append(f'<text x="{m - 6}" y="{sy(yv) + 4:.1f}" text-anchor="end" font-size="11">{yv:g}</text>')
+    s.append(f'<text x="{m + w / 2}" y="{m + h + 40}" text-anchor="middle" font-size="12">periapsis altitude (km)</text>')
+    s.append(f'<text x="18" y="{m + h / 2}" text-anchor="middle" font-size="12" transform="rotate(-90 18 {m + h / 2})">apoapsis altitude (km)</text>')
+    for pe, ap, inside in pts:
+        colour = "#36c" if inside else "#c33"
+        s.append(f'<circle cx="{sx(pe):.1f}" cy="{sy(ap):.1f}" r="3.5" fill="{colour}" fill-opacity="0.7"/>')
+    s.append("</svg>")
+    open(sys.argv[2], "w").write("\n".join(s))
+    print(f"{len(rows) - len(bad)} of {len(rows)} runs within the box; wrote {sys.argv[2]}")
+    for run, pe, ap, reason in bad:
+        print(f"  run {run}: {pe:.2f} x {ap:.2f} km, {reason}")
+
+
+if __name__ == "__main__":
+    main()
