@@ -314,3 +314,43 @@ def test_case_keys_are_stable_and_cover_values_and_settings():
     assert a.keys()[0] != Study(SYSTEM, {"a.x": [1]}, ["a.y"], stop_time=5.0).keys()[0]
     assert a.keys()[0] != Study(SYSTEM, {"a.x": [1.0]}, ["a.y"], stop_time=6.0).keys()[0]
     assert a.keys()[0] != Study(SYSTEM, {"a.x": [1.0]}, ["a.z"], stop_time=5.0).keys()[0]
+
+
+def test_study_file_on_the_command_line_gives_the_same_rows(client2, tmp_path):
+    """`python -m arcc_cosim study.toml` (its own LocalCluster) against the same Monte Carlo
+    built in Python; a JSON file with a failing row exits 1 and names the case."""
+    (tmp_path / "study.toml").write_text(f'''
+system = "{SYSTEM}"
+outputs = {json.dumps(OUTPUTS)}
+stop_time = {STOP_TIME}
+[monte_carlo]
+n = 4
+seed = 11
+[monte_carlo.distributions]
+"vehicle_dynamics.dry_mass_kg" = ["normal", 35000.0, 700.0]
+''')
+    summary = tmp_path / "table.csv"
+    p = subprocess.run([sys.executable, "-m", "arcc_cosim", str(tmp_path / "study.toml"),
+                        "--workers", "2", "--arcc", str(ARCC_BIN), "--summary", str(summary),
+                        "--no-progress"], capture_output=True, text=True)
+    assert p.returncode == 0, p.stderr
+    cli = pd.read_csv(summary, keep_default_na=False, na_values=[""])
+    ref = Study.monte_carlo(SYSTEM, 4, {"vehicle_dynamics.dry_mass_kg": ("normal", 35000.0, 700.0)},
+                            11, OUTPUTS, stop_time=STOP_TIME).run(client2, arcc=str(ARCC_BIN),
+                                                                   progress=False)
+    for col in ["vehicle_dynamics.dry_mass_kg", *OUTPUTS, "case_id"]:
+        assert cli[col].tolist() == ref[col].tolist(), col
+
+    (tmp_path / "rows.json").write_text(json.dumps({
+        "system": str(SYSTEM), "outputs": OUTPUTS, "stop_time": 1.0,
+        "rows": [{"vehicle_dynamics.dry_mass_kg": 35000.0}, {"vehicle_dynamics.dry_mass_kg": -3.0}]}))
+    p = subprocess.run([sys.executable, "-m", "arcc_cosim", str(tmp_path / "rows.json"),
+                        "--workers", "1", "--arcc", str(ARCC_BIN), "--summary", str(summary),
+                        "--no-progress"], capture_output=True, text=True)
+    assert p.returncode == 1 and "2 cases (2 run, 0 resumed, 1 failed)" in p.stderr, p.stderr
+    assert "vehicle_dynamics.dry_mass_kg=-3.0" in p.stderr and "outside its range" in p.stderr
+
+    (tmp_path / "bad.toml").write_text(f'system = "{SYSTEM}"\nparameters = {{}}\nrows = []\n')
+    p = subprocess.run([sys.executable, "-m", "arcc_cosim", str(tmp_path / "bad.toml")],
+                       capture_output=True, text=True)
+    assert p.returncode == 2 and "exactly one of parameters, monte_carlo, rows" in p.stderr
