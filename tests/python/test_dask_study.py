@@ -354,3 +354,10 @@ seed = 11
     p = subprocess.run([sys.executable, "-m", "arcc_cosim", str(tmp_path / "bad.toml")],
                        capture_output=True, text=True)
     assert p.returncode == 2 and "exactly one of parameters, monte_carlo, rows" in p.stderr
+
+
+def test_progress_is_dasks_text_bar(client2, capsys):
+    df = Study(SYSTEM, {"vehicle_dynamics.dry_mass_kg": [35000.0, 36000.0]}, OUTPUTS,
+               stop_time=1.0).run(client2, arcc=str(ARCC_BIN), progress=True)
+    assert (df["error"] == "").all()
+    assert "100% Completed" in capsys.readouterr().out
