@@ -3,7 +3,9 @@ LocalCluster of 1 and of 2 worker processes, and Dask's cost per task.
 
     python examples/dask_study/scaling.py --runs 100 --stop-time 200
 
-Prints one Markdown table. The cluster start-up is timed apart from the study. The per-task
+Prints one Markdown table. The cluster start-up is timed apart from the study. With
+--repeat R the three ways are run in turn R times and each number is the least of its R
+(the machine's other load only ever adds time, so the minimum is the least disturbed). The per-task
 overhead is what a task costs beyond its `arcc run` subprocess: (study wall time x workers / N)
 minus the mean subprocess wall time, measured on one worker.
 """
@@ -58,15 +60,19 @@ def main():
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--runs", type=int, default=100)
     p.add_argument("--stop-time", type=float, nargs="+", default=[0.02, 200.0])
+    p.add_argument("--repeat", type=int, default=1)
     a = p.parse_args()
     print("| simulated s | runs | arcc sweep (2 threads) s | Dask 1 worker s | Dask 2 workers s "
           "| mean arcc run s | Dask overhead per task ms | cluster start s |")
     print("|---|---|---|---|---|---|---|---|")
     for stop in a.stop_time:
-        sweep = sweep_wall(a.runs, stop)
-        s1, w1, r1 = dask_wall(a.runs, stop, 1)
-        s2, w2, r2 = dask_wall(a.runs, stop, 2)
-        overhead_ms = 1e3 * (w1 / a.runs - r1)  # one worker: no parallelism to account for
+        trials = [(sweep_wall(a.runs, stop), dask_wall(a.runs, stop, 1),
+                   dask_wall(a.runs, stop, 2)) for _ in range(a.repeat)]
+        sweep = min(t[0] for t in trials)
+        s1, w1, r1 = (min(t[1][i] for t in trials) for i in range(3))
+        s2, w2, r2 = (min(t[2][i] for t in trials) for i in range(3))
+        # One worker: no parallelism to account for; per trial, then the least.
+        overhead_ms = 1e3 * min(t[1][1] / a.runs - t[1][2] for t in trials)
         print(f"| {stop:g} | {a.runs} | {sweep:.2f} | {w1:.2f} | {w2:.2f} | {r1:.3f} "
               f"| {overhead_ms:.1f} | {s1:.1f} / {s2:.1f} |")
 
