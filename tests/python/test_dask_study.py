@@ -361,3 +361,40 @@ def test_progress_is_dasks_text_bar(client2, capsys):
                stop_time=1.0).run(client2, arcc=str(ARCC_BIN), progress=True)
     assert (df["error"] == "").all()
     assert "100% Completed" in capsys.readouterr().out
+
+
+def test_a_run_over_its_timeout_is_killed_and_an_error_row(client2):
+    # The whole ascent takes over a second; 0.3 s of wall time cannot be enough for it.
+    df = Study(SYSTEM, {}, OUTPUTS, ["guidance.mission_complete"], timeout_s=0.3).run(
+        client2, arcc=str(ARCC_BIN), progress=False)
+    assert "did not finish within 0.3 s and was killed" in df.loc[0, "error"]
+    assert 0.3 <= df.loc[0, "wall_time_s"]
+
+
+class Constant:
+    """A scipy.stats-like frozen distribution: rvs(size, random_state)."""
+
+    def __init__(self, value):
+        self.value = value
+
+    def rvs(self, size, random_state):
+        assert isinstance(random_state, np.random.Generator)
+        return np.full(size, self.value)
+
+
+def test_distribution_specs_and_rvs_objects():
+    study = Study.monte_carlo(SYSTEM, 50, {"a.x": ("choice", [1.0, 2.0]),
+                                           "a.y": ("triangular", 0.0, 1.0, 4.0),
+                                           "a.z": Constant(7.5),
+                                           "a.w": ("lognormal", 0.0, 0.1)}, seed=3)
+    assert {c["a.x"] for c in study.cases} == {1.0, 2.0}
+    assert all(0.0 <= c["a.y"] <= 4.0 for c in study.cases)
+    assert all(c["a.z"] == 7.5 for c in study.cases)
+    assert all(c["a.w"] > 0 for c in study.cases)
+
+
+def test_the_binary_is_found_on_path_or_refused_by_name(monkeypatch):
+    monkeypatch.setenv("PATH", str(ARCC_BIN.parent))
+    assert arcc_cosim.runner.resolve_arcc(None) == str(ARCC_BIN)
+    with pytest.raises(arcc_cosim.WorkerEnvironmentError, match="no executable `arcc-missing`"):
+        arcc_cosim.runner.resolve_arcc("arcc-missing")
