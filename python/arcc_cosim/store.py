@@ -4,9 +4,12 @@
     out_dir/runs/<key>.csv     its full results CSV, with keep_csv=True
     out_dir/results.csv        the study's table, rewritten at the end of every run()
 
-Every file is written beside itself and renamed into place, so a study killed mid-write leaves
-either the whole file or none. The client writes them as results arrive, so the directory needs
-to be visible to the client only, not to the workers.
+`out_dir` is a local path or an fsspec URL (`s3://bucket/study`, `gs://...`, `memory://...`;
+the protocol's fsspec package, such as s3fs, must be installed on the client). On a local
+disk every file is written beside itself and renamed into place, so a study killed mid-write
+leaves either the whole file or none; on an object store an object appears only once its
+upload is complete, which gives the same. The client writes them as results arrive, so the
+directory needs to be reachable from the client only, not from the workers.
 """
 from __future__ import annotations
 
@@ -14,6 +17,9 @@ import json
 import os
 import pathlib
 import tempfile
+
+import fsspec
+from fsspec.implementations.local import LocalFileSystem
 
 
 def write_atomic(path: pathlib.Path, text: str) -> None:
@@ -30,30 +36,46 @@ def write_atomic(path: pathlib.Path, text: str) -> None:
 
 
 class ResultStore:
-    """Per-case result files under one directory, keyed by the case key."""
+    """Per-case result files under one directory or object-store prefix, keyed by case key."""
 
     def __init__(self, out_dir: str | os.PathLike):
-        self.root = pathlib.Path(out_dir)
-        self.root.mkdir(parents=True, exist_ok=True)
+        self.fs, root = fsspec.core.url_to_fs(os.fspath(out_dir))
+        self.root = root.rstrip("/")
+        self.local = isinstance(self.fs, LocalFileSystem)
+        if self.local:
+            pathlib.Path(self.root).mkdir(parents=True, exist_ok=True)
 
-    def case_path(self, key: str) -> pathlib.Path:
+    def path(self, *parts: str) -> str:
+        """A path under the store's root."""
+        return "/".join([self.root, *parts])
+
+    def case_path(self, key: str) -> str:
         """Where the result record of case `key` lives."""
-        return self.root / "cases" / f"{key}.json"
+        return self.path("cases", f"{key}.json")
 
-    def csv_path(self, key: str) -> pathlib.Path:
+    def csv_path(self, key: str) -> str:
         """Where the results CSV of case `key` lives (with keep_csv)."""
-        return self.root / "runs" / f"{key}.csv"
+        return self.path("runs", f"{key}.csv")
+
+    def write(self, path: str, text: str) -> None:
+        """Writes one whole file (atomically on a local disk)."""
+        if self.local:
+            write_atomic(pathlib.Path(path), text)
+            return
+        with self.fs.open(path, "w", encoding="utf-8") as f:
+            f.write(text)
 
     def load(self, key: str, need_csv: bool = False) -> dict | None:
         """The stored record of case `key`, or None when it has not finished (or its CSV is
         wanted and missing, or the file is not a record of this key)."""
         try:
-            record = json.loads(self.case_path(key).read_text(encoding="utf-8"))
-        except (OSError, ValueError):
+            with self.fs.open(self.case_path(key), "r", encoding="utf-8") as f:
+                record = json.loads(f.read())
+        except (OSError, ValueError):  # FileNotFoundError is an OSError
             return None
         if record.get("key") != key:
             return None
-        if need_csv and not record.get("error") and not self.csv_path(key).is_file():
+        if need_csv and not record.get("error") and not self.fs.exists(self.csv_path(key)):
             return None
         return record
 
@@ -62,5 +84,5 @@ class ResultStore:
         record = dict(record)
         text = record.pop("csv", None)
         if text is not None:
-            write_atomic(self.csv_path(record["key"]), text)
-        write_atomic(self.case_path(record["key"]), json.dumps(record, indent=1))
+            self.write(self.csv_path(record["key"]), text)
+        self.write(self.case_path(record["key"]), json.dumps(record, indent=1))

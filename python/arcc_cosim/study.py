@@ -14,7 +14,7 @@ from .cases import StudyError, case_key, describe
 from .runner import RunSettings, run_case
 from .sampling import monte_carlo_cases
 from .shipping import bundle
-from .store import ResultStore, write_atomic
+from .store import ResultStore
 
 #: Columns every result table has after the parameters and outputs.
 STATUS_COLUMNS = ["stop_reason", "wall_time_s", "error", "end_time_s", "case_id"]
@@ -90,7 +90,7 @@ class Study:
         one `.ssp`) with the tasks instead of reading it from a path every worker sees.
         `retries`: Dask retries of a task that raised (a worker without the binary); a task
         whose worker died is rescheduled by Dask itself. `out_dir`: the per-case result files
-        (`arcc_cosim.store`); the cases found there are skipped (failed ones too, unless
+        (`arcc_cosim.store`: a local path or an fsspec URL such as `s3://bucket/study`); the cases found there are skipped (failed ones too, unless
         `retry_failed`), and `keep_csv` also keeps each run's CSV there.
 
         A failed case is a row with its `error`, never an exception.
@@ -114,7 +114,7 @@ class Study:
         table.attrs["ran"] = len(todo)
         table.attrs["skipped"] = len(set(keys)) - len(todo)
         if store is not None:
-            write_atomic(store.root / "results.csv", table.to_csv(index=False))
+            store.write(store.path("results.csv"), table.to_csv(index=False))
         return table
 
     def _submit(self, client, todo: dict, arcc, ship, retries, keep_csv, store, progress) -> dict:

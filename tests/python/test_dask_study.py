@@ -398,3 +398,25 @@ def test_the_binary_is_found_on_path_or_refused_by_name(monkeypatch):
     assert arcc_cosim.runner.resolve_arcc(None) == str(ARCC_BIN)
     with pytest.raises(arcc_cosim.WorkerEnvironmentError, match="no executable `arcc-missing`"):
         arcc_cosim.runner.resolve_arcc("arcc-missing")
+
+
+def test_out_dir_on_an_fsspec_store_resumes_too(client2, tmp_path):
+    """An object-store URL (fsspec's in-memory file system, which lives in the client process,
+    where every result file is written)."""
+    import fsspec
+    arcc, log = counting_arcc(tmp_path)
+    url = f"memory://arcc-cosim-test-{os.getpid()}"
+    study = Study(SYSTEM, {"vehicle_dynamics.dry_mass_kg": [30000.0, 40000.0]}, OUTPUTS,
+                  stop_time=1.0)
+    first = study.run(client2, url, arcc=str(arcc), keep_csv=True, progress=False)
+    again = study.run(client2, url, arcc=str(arcc), keep_csv=True, progress=False)
+    assert len(invocations(log)) == 2 and again.attrs["skipped"] == 2
+    pd.testing.assert_frame_equal(first, again)
+    fs = fsspec.filesystem("memory")
+    root = url.removeprefix("memory://")
+    assert len(fs.ls(f"/{root}/cases")) == 2 and len(fs.ls(f"/{root}/runs")) == 2
+    with fs.open(f"/{root}/results.csv") as f:
+        table = pd.read_csv(f, dtype={"error": str, "stop_reason": str}).fillna(
+            {"error": "", "stop_reason": ""})
+    assert table["case_id"].tolist() == first["case_id"].tolist()
+    fs.rm(f"/{root}", recursive=True)
