@@ -36,7 +36,8 @@ def main(argv=None) -> int:
         return 2
     df.to_csv(a.summary, index=False)
     failed = int((df["error"] != "").sum())
-    print(f"{len(df)} cases ({df.attrs['ran']} run, {df.attrs['skipped']} resumed, {failed} failed) "
+    print(f"{len(df)} cases ({df.attrs['ran']} run, {df.attrs['skipped']} resumed, "
+          f"{failed} failed) "
           f"in {time.perf_counter() - t0:.1f} s; table in {a.summary}", file=sys.stderr)
     for err in df.loc[df["error"] != "", "error"]:
         print(f"failed: {err}", file=sys.stderr)

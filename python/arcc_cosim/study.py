@@ -56,7 +56,8 @@ class Study:
 
     @classmethod
     def monte_carlo(cls, system, n: int, distributions: Mapping[str, Any], seed: int,
-                    outputs: Sequence[str] = (), stop_when: Sequence[str] = (), **options) -> "Study":
+                    outputs: Sequence[str] = (), stop_when: Sequence[str] = (),
+                    **options) -> "Study":
         """`n` cases drawn up front from `numpy.random.default_rng(seed)`, each parameter's
         values in turn in the dict's order (see `arcc_cosim.sampling` for the distributions).
         The same seed gives the same cases on any cluster size."""
@@ -90,10 +91,13 @@ class Study:
         one `.ssp`) with the tasks instead of reading it from a path every worker sees.
         `retries`: Dask retries of a task that raised (a worker without the binary); a task
         whose worker died is rescheduled by Dask itself. `out_dir`: the per-case result files
-        (`arcc_cosim.store`: a local path or an fsspec URL such as `s3://bucket/study`); the cases found there are skipped (failed ones too, unless
-        `retry_failed`), and `keep_csv` also keeps each run's CSV there.
+        (`arcc_cosim.store`: a local path or an fsspec URL such as `s3://bucket/study`); the
+        cases found there are skipped (failed ones too, unless `retry_failed`), and
+        `keep_csv` also keeps each run's CSV there.
 
-        A failed case is a row with its `error`, never an exception.
+        The table has a column per parameter and per output, then `stop_reason`,
+        `wall_time_s`, `error`, `end_time_s` and `case_id`; `attrs` counts `ran` and
+        `skipped`. A failed case is a row with its `error`, never an exception.
         """
         if keep_csv and out_dir is None:
             raise StudyError("keep_csv=True needs an out_dir to keep the CSVs in")

@@ -41,12 +41,14 @@ def load_study(path: str | pathlib.Path) -> Study:
         raise StudyError(f"{path}: {e}") from e
     unknown = sorted(set(spec) - KNOWN)
     if unknown:
-        raise StudyError(f"{path}: unknown key(s) {', '.join(unknown)} (known: {', '.join(sorted(KNOWN))})")
+        raise StudyError(f"{path}: unknown key(s) {', '.join(unknown)} "
+                         f"(known: {', '.join(sorted(KNOWN))})")
     if "system" not in spec:
         raise StudyError(f"{path}: no `system`")
     kinds = [k for k in ("parameters", "monte_carlo", "rows") if k in spec]
     if len(kinds) != 1:
-        raise StudyError(f"{path}: give exactly one of parameters, monte_carlo, rows (got {kinds or 'none'})")
+        raise StudyError(f"{path}: give exactly one of parameters, monte_carlo, rows "
+                         f"(got {kinds or 'none'})")
     system = path.parent / spec["system"]
     common = dict(outputs=spec.get("outputs", ()), stop_when=spec.get("stop_when", ()),
                   **{k: spec[k] for k in RUN_OPTIONS if k in spec})
