@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import csv
 import dataclasses
-import io
 import json
 import math
 import os
@@ -27,6 +26,13 @@ from .shipping import materialize
 
 #: Lines of arcc's stderr kept in an error text when it printed no `error:` line.
 STDERR_TAIL_LINES = 20
+#: `--output-interval` when only the values at the stop are wanted (no keep_csv): arcc then
+#: writes the first row and the last, which it always writes (`Thinned` in
+#: src/master/results.rs); 1e12 s of simulated time is longer than any run. Without it, a
+#: whole ascent writes 145 000 rows that nobody reads.
+ONLY_LAST_ROW_INTERVAL_S = 1e12
+#: Bytes read from the end of a CSV to find its last row (doubled until a whole row is in).
+TAIL_BLOCK_BYTES = 65536
 
 
 class WorkerEnvironmentError(RuntimeError):
@@ -51,9 +57,13 @@ class RunSettings:
                 "stop_time": self.stop_time, "step": self.step,
                 "extra_args": list(self.extra_args)}
 
-    def command(self, arcc: str, system: str, case: Mapping, csv_path: str) -> list[str]:
-        """The `arcc run` command line of one case."""
+    def command(self, arcc: str, system: str, case: Mapping, csv_path: str,
+                every_row: bool = False) -> list[str]:
+        """The `arcc run` command line of one case; without `every_row` arcc writes only the
+        first and the last row (unless extra_args set an output interval themselves)."""
         cmd = [arcc, "run", system, "--json", "--out", csv_path]
+        if not every_row and "--output-interval" not in self.extra_args:
+            cmd += ["--output-interval", repr(ONLY_LAST_ROW_INTERVAL_S)]
         recorded = [o for o in self.outputs if o != "time"]
         if recorded:
             cmd += ["--record", ",".join(recorded)]
@@ -89,12 +99,25 @@ def error_text(stderr: str, csv_path: str) -> str:
     return "\n".join(lines[-STDERR_TAIL_LINES:]) or "(arcc printed nothing on stderr)"
 
 
-def last_row(csv_text: str) -> dict:
-    """The last data row of an arcc results CSV, as {column: float}."""
-    rows = list(csv.reader(io.StringIO(csv_text)))
-    if len(rows) < 2:
+def last_row(path: str) -> dict:
+    """The last data row of an arcc results CSV, as {column: float}: the header line, and the
+    last line from a block read at the end of the file (the rows before are never parsed)."""
+    with open(path, "rb") as f:
+        header = f.readline()
+        start = f.tell()
+        size = f.seek(0, os.SEEK_END)
+        block = TAIL_BLOCK_BYTES
+        while True:
+            f.seek(max(start, size - block))
+            lines = f.read().splitlines()
+            if len(lines) >= 2 or size - block <= start:
+                break
+            block *= 2
+    if not lines:
         return {}
-    return {name: float(v) for name, v in zip(rows[0], rows[-1])}
+    names = next(csv.reader([header.decode()]))
+    values = next(csv.reader([lines[-1].decode()]))
+    return {name: float(v) for name, v in zip(names, values)}
 
 
 def run_case(settings: RunSettings, case: Mapping, key: str, arcc: str | None = None,
@@ -120,7 +143,7 @@ def run_case(settings: RunSettings, case: Mapping, key: str, arcc: str | None = 
               "worker": f"{socket.gethostname()}:{os.getpid()}"}
     with tempfile.TemporaryDirectory(prefix="arcc-cosim-") as tmp:
         csv_path = os.path.join(tmp, "run.csv")
-        cmd = settings.command(exe, system, case, csv_path)
+        cmd = settings.command(exe, system, case, csv_path, every_row=keep_csv)
         start = time.perf_counter()
         try:
             proc = subprocess.run(cmd, capture_output=True, text=True,
@@ -137,13 +160,14 @@ def run_case(settings: RunSettings, case: Mapping, key: str, arcc: str | None = 
             return record
         try:
             summary = json.loads(proc.stdout.strip().splitlines()[-1])
-            with open(csv_path, encoding="utf-8") as f:
-                text = f.read()
+            row = last_row(csv_path)
+            if keep_csv:
+                with open(csv_path, encoding="utf-8") as f:
+                    record["csv"] = f.read()
         except (ValueError, IndexError, OSError) as e:
             record["error"] = (f"case {key} ({describe(case)}): arcc run succeeded but its "
                                f"summary or CSV could not be read: {e}")
             return record
-    row = last_row(text)
     missing = [o for o in settings.outputs if o not in row]
     if missing:
         record["error"] = (f"case {key} ({describe(case)}): the results have no "
@@ -154,6 +178,4 @@ def run_case(settings: RunSettings, case: Mapping, key: str, arcc: str | None = 
     record["stop_reason"] = summary.get("stop_reason", "")
     record["end_time_s"] = summary.get("end_time_s", math.nan)
     record["steps"] = summary.get("steps")
-    if keep_csv:
-        record["csv"] = text
     return record

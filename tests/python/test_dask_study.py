@@ -420,3 +420,23 @@ def test_out_dir_on_an_fsspec_store_resumes_too(client2, tmp_path):
             {"error": "", "stop_reason": ""})
     assert table["case_id"].tolist() == first["case_id"].tolist()
     fs.rm(f"/{root}", recursive=True)
+
+
+def test_last_row_reads_the_end_of_a_long_csv(tmp_path):
+    long = tmp_path / "long.csv"
+    rows = [f"{i * 0.5!r},{i * 1.25!r}" for i in range(20000)]   # ~300 kB: beyond one block
+    long.write_text("time,a.y\n" + "\n".join(rows) + "\n")
+    assert arcc_cosim.runner.last_row(str(long)) == {"time": 9999.5, "a.y": 24998.75}
+    short = tmp_path / "short.csv"
+    short.write_text("time,a.y\n0.0,1.5\n")
+    assert arcc_cosim.runner.last_row(str(short)) == {"time": 0.0, "a.y": 1.5}
+    empty = tmp_path / "empty.csv"
+    empty.write_text("time,a.y\n")
+    assert arcc_cosim.runner.last_row(str(empty)) == {}
+    # A last row (80 kB) longer than a block: the block grows until the whole row is in.
+    wide = tmp_path / "wide.csv"
+    names = [f"c.v{i}" for i in range(20000)]
+    wide.write_text("time," + ",".join(names) + "\n0.0," + ",".join(["1.0"] * 20000) + "\n1.0,"
+                    + ",".join(["2.5"] * 20000) + "\n")
+    row = arcc_cosim.runner.last_row(str(wide))
+    assert row["time"] == 1.0 and row["c.v19999"] == 2.5 and len(row) == 20001
