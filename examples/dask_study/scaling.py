@@ -1,5 +1,5 @@
 """Wall time of N short ascents: `arcc sweep` (rayon, one process) against arcc_cosim on a
-LocalCluster of 1 and of 2 worker processes, and Dask's cost per task.
+LocalCluster of 1 and of 2 worker processes, and Dask's cost per task (examples/rocket_ascent).
 
     python examples/dask_study/scaling.py --runs 100 --stop-time 200
 
@@ -20,7 +20,7 @@ from dask.distributed import Client, LocalCluster
 from arcc_cosim import Study
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
-SYSTEM = ROOT / "examples" / "master_ascent" / "SystemStructure.ssd"
+SYSTEM = ROOT / "examples" / "rocket_ascent" / "SystemStructure.ssd"
 ARCC = ROOT / "target" / "release" / "arcc"
 OUT = "vehicle_dynamics.speed_m_s"
 PARAM = "vehicle_dynamics.dry_mass_kg"

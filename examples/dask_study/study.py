@@ -1,4 +1,4 @@
-"""A design study and a Monte Carlo dispersion of the ascent (examples/master_ascent) on Dask.
+"""A design study and a Monte Carlo dispersion of the ascent (examples/rocket_ascent) on Dask.
 
     python examples/dask_study/study.py                       # a LocalCluster on this machine
     python examples/dask_study/study.py --scheduler tcp://host:8786
@@ -18,7 +18,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 from arcc_cosim import Study  # noqa: E402
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
-SYSTEM = ROOT / "examples" / "master_ascent" / "SystemStructure.ssd"
+SYSTEM = ROOT / "examples" / "rocket_ascent" / "SystemStructure.ssd"
 PERI, APO, PROP = ("vehicle_dynamics.periapsis_altitude_m", "vehicle_dynamics.apoapsis_altitude_m",
                    "vehicle_dynamics.propellant_remaining_kg")
 OUTPUTS = [PERI, APO, PROP, "time"]

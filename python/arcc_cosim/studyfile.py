@@ -1,6 +1,6 @@
 """A study described in a TOML or JSON file, for `python -m arcc_cosim STUDY`.
 
-    system = "../master_ascent/SystemStructure.ssd"   # relative to this file
+    system = "../rocket_ascent/SystemStructure.ssd"   # relative to this file
     outputs = ["vehicle_dynamics.periapsis_altitude_m", "time"]
     stop_when = ["guidance.mission_complete"]
     stop_time = 4000.0                                 # optional, as step, extra_args, timeout_s

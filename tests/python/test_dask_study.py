@@ -1,7 +1,7 @@
 """arcc_cosim on a real Dask LocalCluster of worker processes (issue 17).
 
-Every study flies examples/master_ascent for a few seconds of simulated time (the runway roll),
-so a case takes tens of milliseconds. The truth of the outputs is `arcc run` and `arcc sweep`
+Every study flies examples/rocket_ascent (the ascent on the pure rocket) for a few seconds of
+simulated time (the runway roll), so a case takes tens of milliseconds. The truth of the outputs is `arcc run` and `arcc sweep`
 themselves, run here directly on the same cases: the same deterministic binary on the same
 inputs, so the values must be equal bit for bit (no tolerance).
 """
@@ -26,7 +26,7 @@ import arcc_cosim
 from arcc_cosim import Study, StudyError
 from conftest import ARCC_BIN, ROOT
 
-SYSTEM = ROOT / "examples" / "master_ascent" / "SystemStructure.ssd"
+SYSTEM = ROOT / "examples" / "rocket_ascent" / "SystemStructure.ssd"
 OUTPUTS = ["vehicle_dynamics.speed_m_s", "vehicle_dynamics.mass_kg", "time"]
 #: Simulated seconds per run: the runway roll, where speed and mass depend on both parameters.
 STOP_TIME = 20.0
