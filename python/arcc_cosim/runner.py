@@ -50,10 +50,13 @@ class RunSettings:
     step: float | None = None
     extra_args: tuple = ()
     timeout_s: float | None = None
+    #: `shipping.fingerprint` of the system (its contents, FMUs included), or None.
+    system_sha256: str | None = None
 
     def key_fields(self) -> dict:
         """What of the settings enters the case key: everything that changes a result."""
-        return {"outputs": list(self.outputs), "stop_when": list(self.stop_when),
+        return {"system_sha256": self.system_sha256,
+                "outputs": list(self.outputs), "stop_when": list(self.stop_when),
                 "stop_time": self.stop_time, "step": self.step,
                 "extra_args": list(self.extra_args)}
 

@@ -30,14 +30,10 @@ def _local_path(base: pathlib.Path, source: str) -> pathlib.Path:
     return base / source
 
 
-def bundle(system: str | os.PathLike) -> bytes:
-    """The system as the bytes of one `.ssp` or `.fmu` file that `arcc run` can read alone."""
-    path = pathlib.Path(system)
-    if path.suffix in (".ssp", ".fmu"):
-        return path.read_bytes()
-    if path.suffix != ".ssd":
-        raise StudyError(f"{path}: cannot ship a system that is not .ssd, .ssp or .fmu")
-    text = path.read_text(encoding="utf-8")
+def referenced_files(ssd: pathlib.Path) -> tuple[str, dict[str, pathlib.Path]]:
+    """The `.ssd`'s text with its `source="..."` attributes pointing into `resources/`, and
+    {archive name: local file} of every file they referenced."""
+    text = ssd.read_text(encoding="utf-8")
     members: dict[str, pathlib.Path] = {}
     renamed: dict[str, str] = {}
 
@@ -46,21 +42,47 @@ def bundle(system: str | os.PathLike) -> bytes:
         if source.startswith("#") or not source:
             return m.group(0)  # a reference inside the document
         if source not in renamed:
-            local = _local_path(path.parent, source)
+            local = _local_path(ssd.parent, source)
             if not local.is_file():
-                raise StudyError(f"{path}: source {source!r} is not a file ({local})")
+                raise StudyError(f"{ssd}: source {source!r} is not a file ({local})")
             name = f"resources/{len(renamed)}_{local.name}"
             renamed[source] = name
             members[name] = local
         return m.group(1) + renamed[source] + m.group(3)
 
-    packed = SOURCE_ATTR.sub(rewrite, text)
+    return SOURCE_ATTR.sub(rewrite, text), members
+
+
+def bundle(system: str | os.PathLike) -> bytes:
+    """The system as the bytes of one `.ssp` or `.fmu` file that `arcc run` can read alone."""
+    path = pathlib.Path(system)
+    if path.suffix in (".ssp", ".fmu"):
+        return path.read_bytes()
+    if path.suffix != ".ssd":
+        raise StudyError(f"{path}: cannot ship a system that is not .ssd, .ssp or .fmu")
+    packed, members = referenced_files(path)
     out = io.BytesIO()
     with zipfile.ZipFile(out, "w", zipfile.ZIP_STORED) as z:
         z.writestr("SystemStructure.ssd", packed)
         for name, local in members.items():
             z.write(local, name)
     return out.getvalue()
+
+
+def fingerprint(system: str | os.PathLike) -> str | None:
+    """The sha256 of the system's contents: the file itself and, for an `.ssd`, every file its
+    `source` attributes reference (FMUs, `.ssv`, `.ssm`), not their paths. None when the
+    system is not readable here (it may exist on the workers only)."""
+    path = pathlib.Path(system)
+    digest = hashlib.sha256()
+    try:
+        digest.update(path.read_bytes())
+        if path.suffix == ".ssd":
+            for name, local in referenced_files(path)[1].items():
+                digest.update(name.encode() + b"\0" + local.read_bytes())
+    except (OSError, StudyError):
+        return None
+    return digest.hexdigest()
 
 
 def materialize(blob: bytes, system: str) -> str:

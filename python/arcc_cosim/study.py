@@ -13,7 +13,7 @@ from . import cases as _cases
 from .cases import StudyError, case_key, describe
 from .runner import RunSettings, run_case
 from .sampling import monte_carlo_cases
-from .shipping import bundle
+from .shipping import bundle, fingerprint
 from .store import ResultStore
 
 #: Columns every result table has after the parameters and outputs.
@@ -39,9 +39,11 @@ class Study:
         outputs = tuple(_cases.check_name(o) if o != "time" else o for o in outputs)
         if isinstance(stop_when, str):
             stop_when = (stop_when,)
-        self.settings = RunSettings(system=os.path.abspath(os.fspath(system)), outputs=outputs,
+        system = os.path.abspath(os.fspath(system))
+        self.settings = RunSettings(system=system, outputs=outputs,
                                     stop_when=tuple(stop_when), stop_time=stop_time, step=step,
-                                    extra_args=tuple(map(str, extra_args)), timeout_s=timeout_s)
+                                    extra_args=tuple(map(str, extra_args)), timeout_s=timeout_s,
+                                    system_sha256=fingerprint(system))
         self._set_cases(_cases.grid(parameters), list(parameters))
 
     def _set_cases(self, cases: list[dict], names: list[str]) -> None:

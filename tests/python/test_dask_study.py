@@ -440,3 +440,23 @@ def test_last_row_reads_the_end_of_a_long_csv(tmp_path):
                     + ",".join(["2.5"] * 20000) + "\n")
     row = arcc_cosim.runner.last_row(str(wide))
     assert row["time"] == 1.0 and row["c.v19999"] == 2.5 and len(row) == 20001
+
+
+def test_case_keys_follow_the_systems_contents_not_its_path(tmp_path):
+    """A rebuilt FMU is a new case (its stored results are not resumed); a moved copy of the
+    same files is the same case."""
+    import shutil
+    fmu = ROOT / "target" / "fmu" / "vehicle_dynamics.fmu"
+    for d in ["a", "b"]:
+        (tmp_path / d).mkdir()
+        shutil.copy(fmu, tmp_path / d / "vd.fmu")
+        (tmp_path / d / "s.ssd").write_text(
+            '<ssd:SystemStructureDescription xmlns:ssd="http://ssp-standard.org/SSP1/'
+            'SystemStructureDescription" version="1.0" name="s"><ssd:System name="root">'
+            '<ssd:Elements><ssd:Component name="vehicle_dynamics" source="vd.fmu"/>'
+            '</ssd:Elements></ssd:System></ssd:SystemStructureDescription>')
+    key = lambda d: Study(tmp_path / d / "s.ssd", {"a.x": [1.0]}).keys()[0]  # noqa: E731
+    assert key("a") == key("b")
+    with (tmp_path / "b" / "vd.fmu").open("ab") as f:
+        f.write(b"\0")
+    assert key("a") != key("b")
