@@ -84,6 +84,7 @@
     <!-- 60 --><ScalarVariable name="station_e_pressure_pa" valueReference="59" description="Static pressure at station e (end of the external expansion)" causality="output" variability="continuous" initial="calculated"><Real unit="Pa"/></ScalarVariable>
     <!-- 61 --><ScalarVariable name="station_e_temperature_k" valueReference="60" description="Static temperature at station e (end of the external expansion)" causality="output" variability="continuous" initial="calculated"><Real unit="K"/></ScalarVariable>
     <!-- 62 --><ScalarVariable name="station_e_mach" valueReference="61" description="Mach number at station e (end of the external expansion)" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 63 --><ScalarVariable name="min_throttle" valueReference="62" description="Lowest running throttle, chamber_pressure_min_pa / chamber_pressure_max_pa: a throttle in (0, min_throttle) runs at min_throttle (docs/interfaces.md, throttle floor)" causality="output" variability="discrete" initial="calculated"><Real/></ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -119,6 +120,7 @@
       <Unknown index="60" dependencies="23 24 25 26 27 28 29 30"/>
       <Unknown index="61" dependencies="23 24 25 26 27 28 29 30"/>
       <Unknown index="62" dependencies="23 24 25 26 27 28 29 30"/>
+      <Unknown index="63" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="31"/>
@@ -153,6 +155,7 @@
       <Unknown index="60"/>
       <Unknown index="61"/>
       <Unknown index="62"/>
+      <Unknown index="63"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -92,6 +92,7 @@
     <!-- 60 --><ScalarVariable name="pitch_command_rad" valueReference="59" description="Pitch the attitude loop tracks" causality="output" variability="discrete" initial="calculated"><Real unit="rad"/></ScalarVariable>
     <!-- 61 --><ScalarVariable name="phase" valueReference="60" description="Flight phase: 0 takeoff roll, 1 rotation, 2 climb, 3 constant-q, 4 transition, 5 rocket ascent, 6 coast, 7 insertion, 8 done" causality="output" variability="discrete" initial="calculated"><Integer/></ScalarVariable>
     <!-- 62 --><ScalarVariable name="mission_complete" valueReference="61" description="The target orbit is reached" causality="output" variability="discrete" initial="calculated"><Boolean/></ScalarVariable>
+    <!-- 63 --><ScalarVariable name="min_throttle" valueReference="62" description="The engine's lowest running throttle (connect from the engine's min_throttle; start: the default engines' 10/100 bar); no throttle command falls inside (0, min_throttle)" causality="input" variability="discrete"><Real min="0" max="0.999" start="0.1"/></ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>

@@ -49,6 +49,7 @@
     <!-- 25 --><ScalarVariable name="nozzle_exit_pressure_ratio" valueReference="24" description="Nozzle exit pressure over ambient (capped at 1e6; 0 when off)" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
     <!-- 26 --><ScalarVariable name="nozzle_exit_mach" valueReference="25" description="Nozzle exit Mach number (0 when off)" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
     <!-- 27 --><ScalarVariable name="nozzle_separated" valueReference="26" description="The flow has separated from the nozzle wall (Summerfield: exit pressure below 0.4 of ambient)" causality="output" variability="discrete" initial="calculated"><Boolean/></ScalarVariable>
+    <!-- 28 --><ScalarVariable name="min_throttle" valueReference="27" description="Lowest running throttle, chamber_pressure_min_pa / chamber_pressure_max_pa: a throttle in (0, min_throttle) runs at min_throttle (docs/interfaces.md, throttle floor)" causality="output" variability="discrete" initial="calculated"><Real/></ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -66,6 +67,7 @@
       <Unknown index="25" dependencies="8 11 12 13"/>
       <Unknown index="26" dependencies="8 11 12 13"/>
       <Unknown index="27" dependencies="8 11 12 13"/>
+      <Unknown index="28" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="14"/>
@@ -82,6 +84,7 @@
       <Unknown index="25"/>
       <Unknown index="26"/>
       <Unknown index="27"/>
+      <Unknown index="28"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -28,6 +28,8 @@ fn regress_master_ascent_reaches_orbit() {
             "vehicle_dynamics.periapsis_altitude_m".into(),
             "vehicle_dynamics.apoapsis_altitude_m".into(),
             "vehicle_dynamics.dynamic_pressure_pa".into(),
+            "guidance.throttle".into(),
+            "engine.min_throttle".into(),
         ],
         ..Options::default()
     };
@@ -56,4 +58,16 @@ fn regress_master_ascent_reaches_orbit() {
     // The guidance's max_dynamic_pressure_pa default (60 kPa) holds over the whole ascent.
     let max_q_pa = t.rows.iter().map(|r| r[3]).fold(0.0, f64::max);
     assert!(max_q_pa <= 60e3, "max dynamic pressure {max_q_pa} Pa");
+    // The throttle floor (issue 11): at no step of the flight, cutoffs included, does the
+    // guidance ask for a throttle the engine cannot run (inside (0, min_throttle)).
+    let inside = t
+        .rows
+        .iter()
+        .filter(|r| r[4] > 0.0 && r[4] < r[5])
+        .map(|r| (r[0], r[4]))
+        .collect::<Vec<_>>();
+    assert!(
+        inside.is_empty(),
+        "commands inside the floor (t, throttle): {inside:?}"
+    );
 }

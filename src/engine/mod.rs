@@ -5,6 +5,7 @@
 pub mod arcc;
 pub mod phase;
 pub mod rocket;
+pub mod throttle;
 
 pub use arcc::{ArccEngine, ArccError, ArccInputs, ArccOutputs, ArccParams};
 pub use phase::OperatingPhase;

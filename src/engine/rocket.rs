@@ -8,7 +8,8 @@
 //! and the thrust are within 0.2 % (`tests/engine_rocket_val.rs`; measured worst: flow
 //! 1.7e-4, thrust 6.7e-5).
 //!
-//! Throttle sets the chamber pressure, pc = max(τ pc_max, pc_min) for τ > 0; the flow is
+//! Throttle sets the chamber pressure, pc = max(τ pc_max, pc_min) for τ > 0 (the floor rule
+//! of [`crate::engine::throttle`]: below τ_min = pc_min/pc_max the engine holds pc_min); the flow is
 //! ṁ = pc A*/c*, the thrust F = Cf,vac pc A* − p∞ Ae (Sutton & Biblarz, *Rocket Propulsion
 //! Elements*, 9th ed., eq. 3-30 and 3-32), floored at zero. Past the Summerfield criterion
 //! (p_e < 0.4 p∞, [`SEPARATION_PRESSURE_RATIO`]) the flow has separated, and the thrust is
@@ -122,6 +123,14 @@ pub struct RocketEngineOutputs {
 use crate::validation::require as invalid;
 
 impl RocketEngine {
+    /// The lowest running throttle, pc_min / pc_max (the floor rule, [`super::throttle`]).
+    pub fn min_throttle(&self) -> f64 {
+        super::throttle::min_throttle(
+            self.params.chamber_pressure_min_pa,
+            self.params.chamber_pressure_max_pa,
+        )
+    }
+
     /// Checks the parameters and tabulates the performance (about 20 equilibrium expansions).
     pub fn new(params: RocketEngineParams) -> Result<Self, RocketEngineError> {
         let p = &params;
@@ -188,7 +197,11 @@ impl RocketEngine {
             return Ok(RocketEngineOutputs::default());
         }
         let p = &self.params;
-        let pc = (throttle * p.chamber_pressure_max_pa).max(p.chamber_pressure_min_pa);
+        let pc = super::throttle::chamber_pressure_pa(
+            throttle,
+            p.chamber_pressure_min_pa,
+            p.chamber_pressure_max_pa,
+        );
         let throat = p.rocket_throat_area_m2 * f64::from(p.strut_count);
         let exit = throat * p.rocket_expansion_ratio;
         let r = self.table.at(pc, mixture_ratio, throat);

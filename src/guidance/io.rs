@@ -90,6 +90,9 @@ pub struct GuidanceInputs {
     pub thrust_axial_n: f64,
     /// Engine air mass flow (kg/s).
     pub air_flow_kg_s: f64,
+    /// The engine's lowest running throttle (0: no floor); no command falls inside
+    /// (0, min_throttle) ([`super::floor`]).
+    pub min_throttle: f64,
 }
 
 impl GuidanceInputs {
@@ -114,6 +117,7 @@ impl GuidanceInputs {
             "specific_impulse_s" => &mut self.specific_impulse_s,
             "thrust_axial_n" => &mut self.thrust_axial_n,
             "air_flow_kg_s" => &mut self.air_flow_kg_s,
+            "min_throttle" => &mut self.min_throttle,
             "on_ground" => {
                 self.on_ground = value != 0.0;
                 return Ok(());
@@ -146,6 +150,12 @@ impl GuidanceInputs {
             ("thrust_axial_n", self.thrust_axial_n),
             ("air_flow_kg_s", self.air_flow_kg_s),
         ];
+        if !(0.0..1.0).contains(&self.min_throttle) {
+            return Err(GuidanceError::Input {
+                name: "min_throttle",
+                value: self.min_throttle,
+            });
+        }
         match fields.iter().find(|(_, v)| !v.is_finite()) {
             Some(&(name, value)) => Err(GuidanceError::Input { name, value }),
             None => Ok(()),

@@ -9,6 +9,7 @@
 
 pub mod attitude;
 pub mod conic;
+pub mod floor;
 pub mod io;
 pub mod laws;
 pub mod params;
@@ -123,7 +124,7 @@ impl Guidance {
             step_s,
         );
         self.outputs = GuidanceOutputs {
-            throttle: throttle.clamp(0.0, 1.0),
+            throttle: floor::respect_floor(throttle.clamp(0.0, 1.0), inp.min_throttle),
             mixture_ratio: self.params.design_mixture_ratio,
             elevon_rad: cmd.elevon_rad,
             control_moment_nm: cmd.control_moment_nm,

@@ -14,6 +14,7 @@
 //! | 8 done | velocity to go used up | engine off, `mission_complete` |
 
 use super::conic::{self, PlanarState};
+use super::floor;
 use super::laws::{self, AirState};
 use super::steering::{self, BurnoutTarget, ThrustProfile};
 use super::{Guidance, GuidanceInputs, GuidanceParams, Phase};
@@ -165,6 +166,14 @@ fn insertion_lead_s(g: &Guidance, c: &Context) -> f64 {
     c.planar.time_to_apoapsis_s().min(to_radius_s) - half_burn_s
 }
 
+/// Speed still to gain below which a burn ends (m/s): [`CUTOFF_DV_M_S`], or half a step at
+/// the engine's throttle floor if that is more (the engine cannot give less than a floor step,
+/// [`floor::floor_cutoff_dv_m_s`], at the full step gain: the larger of the burns' gains).
+fn cutoff_dv(c: &Context, inp: &GuidanceInputs) -> f64 {
+    let per_unit = c.full_accel_m_s2 * c.step_s;
+    CUTOFF_DV_M_S.max(floor::floor_cutoff_dv_m_s(per_unit, inp.min_throttle))
+}
+
 fn transition_due(g: &Guidance, inp: &GuidanceInputs) -> bool {
     let p = &g.params;
     let air_gone = p.transition_air_flow_kg_s > 0.0
@@ -196,9 +205,9 @@ pub fn next_phase(g: &Guidance, c: &Context, inp: &GuidanceInputs) -> Option<Pha
             inp.flight_path_angle_rad >= 0.95 * p.pullup_flight_path_angle_rad
                 || inp.dynamic_pressure_pa < p.blend_low_dynamic_pressure_pa
         }
-        Phase::RocketAscent => ascent_dv_next(g, c, inp) <= CUTOFF_DV_M_S,
+        Phase::RocketAscent => ascent_dv_next(g, c, inp) <= cutoff_dv(c, inp),
         Phase::Coast => insertion_lead_s(g, c) <= c.step_s,
-        Phase::Insertion => insertion_dv_next(g, c) <= CUTOFF_DV_M_S,
+        Phase::Insertion => insertion_dv_next(g, c) <= cutoff_dv(c, inp),
         Phase::Done => false,
     };
     let order = [
@@ -285,15 +294,17 @@ pub fn law(g: &mut Guidance, c: &Context, inp: &GuidanceInputs, step_s: f64) -> 
             } else {
                 g.outputs.pitch_command_rad
             };
-            let full = p.insertion_throttle * c.full_accel_m_s2 * step_s;
             let left = insertion_dv_next(g, c);
             let aligned = (pitch - inp.pitch_rad).abs() < ALIGN_TOLERANCE_RAD;
             let throttle = if !aligned {
                 0.0
-            } else if full > 0.0 {
-                p.insertion_throttle * (left / full).clamp(0.0, 1.0)
             } else {
-                p.insertion_throttle
+                floor::burn_end_throttle(
+                    p.insertion_throttle,
+                    left,
+                    c.full_accel_m_s2 * step_s,
+                    inp.min_throttle,
+                )
             };
             (pitch, throttle)
         }
@@ -359,11 +370,7 @@ fn ascent(
     };
     // Fractional last step: the throttle that leaves no speed to gain at the next step.
     let left = ascent_dv_next(g, c, inp);
-    let full = base * c.full_accel_m_s2 * step_s * pitch.cos().max(0.1);
-    let throttle = if full > 0.0 && left < full {
-        base * (left / full).clamp(0.0, 1.0)
-    } else {
-        base
-    };
+    let per_unit = c.full_accel_m_s2 * step_s * pitch.cos().max(0.1);
+    let throttle = floor::burn_end_throttle(base, left, per_unit, inp.min_throttle);
     (pitch, throttle)
 }

@@ -36,3 +36,17 @@ def test_throttle_ramp_scales_thrust_and_flow():
     ratio = r["propellant_flow_kg_s"][on] / pc[on]
     assert np.all(np.diff(ratio) <= 1e-15 * ratio[0]), ratio
     assert ratio[0] / ratio[-1] - 1.0 < 0.03, ratio
+
+
+def test_throttle_floor_rule_through_the_fmu():
+    # docs/interfaces.md, throttle floor: a command inside (0, min_throttle) runs at
+    # min_throttle (10/100 bar = 0.1 by default), bit for bit the same thrust.
+    out = {}
+    for thr in (0.045, 0.1):
+        inputs = np.array([(0.0, thr)], dtype=[("time", float), ("throttle", float)])
+        out[thr] = fmpy.simulate_fmu(str(fmu_path("rocket_engine")), stop_time=1.0, step_size=0.5,
+                                     input=inputs, output=["thrust_axial_n", "min_throttle",
+                                                           "chamber_pressure_pa"])
+    assert out[0.1]["min_throttle"][-1] == 0.1
+    assert out[0.045]["thrust_axial_n"][-1] == out[0.1]["thrust_axial_n"][-1]
+    assert out[0.045]["chamber_pressure_pa"][-1] == 10.0e5

@@ -66,6 +66,7 @@ impl CoreModel for Mapping {
             chamber_pressure_pa, nozzle_exit_pressure_ratio, nozzle_exit_mach, nozzle_separated,
         ] }
         v.set_integer(Vr::operating_phase, o.operating_phase as i32);
+        v.set_real(Vr::min_throttle, engine.min_throttle());
         let st = &o.stations;
         let put = |v: &mut Values, s: &Station, p: Vr, t: Vr, m: Vr| {
             v.set_real(p, s.p_pa);

@@ -67,4 +67,5 @@ arcc::fmi2_variables! {
     station_e_pressure_pa: Real, Output, Continuous, "Pa", start None, "Static pressure at station e (end of the external expansion)", deps [mach, ambient_pressure_pa, ambient_temperature_k, alpha_rad, throttle, mixture_ratio, duct_equivalence_ratio, propellant_exhausted];
     station_e_temperature_k: Real, Output, Continuous, "K", start None, "Static temperature at station e (end of the external expansion)", deps [mach, ambient_pressure_pa, ambient_temperature_k, alpha_rad, throttle, mixture_ratio, duct_equivalence_ratio, propellant_exhausted];
     station_e_mach: Real, Output, Continuous, "", start None, "Mach number at station e (end of the external expansion)", deps [mach, ambient_pressure_pa, ambient_temperature_k, alpha_rad, throttle, mixture_ratio, duct_equivalence_ratio, propellant_exhausted];
+    min_throttle: Real, Output, Discrete, "", start None, "Lowest running throttle, chamber_pressure_min_pa / chamber_pressure_max_pa: a throttle in (0, min_throttle) runs at min_throttle (docs/interfaces.md, throttle floor)", deps [];
 }

@@ -71,4 +71,6 @@ arcc::fmi2_variables! {
     pitch_command_rad: Real, Output, Discrete, "rad", start None, "Pitch the attitude loop tracks", deps [];
     phase: Integer, Output, Discrete, "", start None, "Flight phase: 0 takeoff roll, 1 rotation, 2 climb, 3 constant-q, 4 transition, 5 rocket ascent, 6 coast, 7 insertion, 8 done", deps [];
     mission_complete: Boolean, Output, Discrete, "", start None, "The target orbit is reached", deps [];
+    // Added after the outputs to keep the value references of the table above
+    min_throttle: Real, Input, Discrete, "", start Some(arcc::engine::RocketEngineParams::DEFAULT.chamber_pressure_min_pa / arcc::engine::RocketEngineParams::DEFAULT.chamber_pressure_max_pa), min 0.0, max 0.999, "The engine's lowest running throttle (connect from the engine's min_throttle; start: the default engines' 10/100 bar); no throttle command falls inside (0, min_throttle)";
 }

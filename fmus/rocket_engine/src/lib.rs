@@ -54,6 +54,7 @@ impl CoreModel for Mapping {
             lh2_flow_kg_s, specific_impulse_s, chamber_pressure_pa, nozzle_exit_pressure_ratio,
             nozzle_exit_mach, nozzle_separated,
         ] }
+        v.set_real(Vr::min_throttle, engine.min_throttle());
         v.set_real(Vr::air_flow_kg_s, 0.0);
         v.set_real(Vr::thrust_augmentation, 1.0);
         v.set_integer(Vr::operating_phase, OperatingPhase::Rocket as i32);

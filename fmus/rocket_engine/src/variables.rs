@@ -31,4 +31,5 @@ arcc::fmi2_variables! {
     nozzle_exit_pressure_ratio: Real, Output, Continuous, "", start None, "Nozzle exit pressure over ambient (capped at 1e6; 0 when off)", deps [ambient_pressure_pa, throttle, mixture_ratio, propellant_exhausted];
     nozzle_exit_mach: Real, Output, Continuous, "", start None, "Nozzle exit Mach number (0 when off)", deps [ambient_pressure_pa, throttle, mixture_ratio, propellant_exhausted];
     nozzle_separated: Boolean, Output, Discrete, "", start None, "The flow has separated from the nozzle wall (Summerfield: exit pressure below 0.4 of ambient)", deps [ambient_pressure_pa, throttle, mixture_ratio, propellant_exhausted];
+    min_throttle: Real, Output, Discrete, "", start None, "Lowest running throttle, chamber_pressure_min_pa / chamber_pressure_max_pa: a throttle in (0, min_throttle) runs at min_throttle (docs/interfaces.md, throttle floor)", deps [];
 }

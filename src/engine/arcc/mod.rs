@@ -123,6 +123,15 @@ impl ArccEngine {
         })
     }
 
+    /// The lowest running throttle, pc_min / pc_max (the floor rule,
+    /// [`crate::engine::throttle`]).
+    pub fn min_throttle(&self) -> f64 {
+        crate::engine::throttle::min_throttle(
+            self.params.chamber_pressure_min_pa,
+            self.params.chamber_pressure_max_pa,
+        )
+    }
+
     /// The engine at `x`, starting from (and updating) `warm`.
     pub fn evaluate(&self, x: &ArccInputs, warm: &mut Warm) -> Result<ArccOutputs, ArccError> {
         check_inputs(x)?;
@@ -131,7 +140,11 @@ impl ArccEngine {
             warm.phase = None;
             return Ok(ArccOutputs::off());
         }
-        let pc = (x.throttle * p.chamber_pressure_max_pa).max(p.chamber_pressure_min_pa);
+        let pc = crate::engine::throttle::chamber_pressure_pa(
+            x.throttle,
+            p.chamber_pressure_min_pa,
+            p.chamber_pressure_max_pa,
+        );
         let prim = self.primary.at(pc, x.mixture_ratio, p.throat_area_m2());
         let a_rocket = p.rocket_exit_area_m2();
         let p_inf = x.ambient_pressure_pa;
