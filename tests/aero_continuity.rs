@@ -219,3 +219,30 @@ fn out_of_envelope_input_is_a_named_error() {
     assert!(e.to_string().contains("dynamic_pressure_pa"), "{e}");
     assert!(a.forces(&k, f64::NAN).is_err());
 }
+
+/// Issue 11: no 0.01 step of Mach over M 0–25 changes CL by more than 0.5 %, at α 5–30°
+/// (elevon 0). The sonic leading edge (M 3.61) had a square-root cusp in the vortex lift
+/// (2.3–3.8 % in one step at α 15–25°); faired, the worst steps are 0.36–0.47 % at M 3.62
+/// (the kink of the lift slope at the sonic edge) and 0.48 % at M 5.02, α 5° (the blend into
+/// the panels). Below α 5° CL is of the order of the panels' camber lift (0.017 at α 0, which
+/// linear theory lacks), so a relative step means little there; the 2 % test above covers
+/// it. At α 35° the blend into the panels steps 0.56 % (M 4.93): outside this test's range,
+/// stated in docs/aero.md.
+#[test]
+fn cl_moves_under_half_a_percent_per_hundredth_of_mach() {
+    let a = aero();
+    for alpha in (5..=30).map(f64::from) {
+        let mut prev = eval(&a, 0.0, alpha, 0.0);
+        for i in 1..=2500 {
+            let m = 0.01 * f64::from(i);
+            let k = eval(&a, m, alpha, 0.0);
+            let j = jumps(&prev, &k)[0];
+            assert!(
+                j < 0.005,
+                "CL changes {j} from M {} to {m} at α {alpha}°",
+                m - 0.01
+            );
+            prev = k;
+        }
+    }
+}

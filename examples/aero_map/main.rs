@@ -1,9 +1,11 @@
 //! Aerodynamic map of the default vehicle: CL, CD and L/D against Mach at several angles of
 //! attack, written as `aero_map.csv` and `aero_map.svg` in the output directory (first argument,
-//! default `target/aero_map`).
+//! default `target/aero_map`), and L/D max against Mach as `ld_max.csv` (printed too).
 //!
 //! The Reynolds number follows a representative ascent: `Re = 2e8` on the 65 m body at every
 //! Mach (the constant-q climb keeps ρV roughly constant), at 220 K, engine off, elevon neutral.
+
+mod ld_max;
 
 use arcc::aero::{Aerodynamics, FlightCondition, Vehicle};
 use plotters::prelude::*;
@@ -54,6 +56,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     }
     let csv_path = out.join("aero_map.csv");
     std::fs::write(&csv_path, csv)?;
+    let ld_path = out.join("ld_max.csv");
+    std::fs::write(&ld_path, ld_max::table(&aero, TEMPERATURE_K, REYNOLDS)?)?;
+    print!("{}", std::fs::read_to_string(&ld_path)?);
 
     let svg_path = out.join("aero_map.svg");
     let root = SVGBackend::new(&svg_path, (900, 1100)).into_drawing_area();

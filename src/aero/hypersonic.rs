@@ -1,6 +1,13 @@
-//! Hypersonic flow: surface pressures by the tangent-wedge method with Prandtl–Meyer expansion
-//! in hypersonic-similarity form, and the Newtonian stagnation pressure.
+//! Hypersonic flow: the exact shock-expansion pressure on the vehicle's panels, the
+//! tangent-wedge method in hypersonic-similarity form (kept for the jet interference at any
+//! supersonic Mach), and the Newtonian stagnation pressure.
 //!
+//! * Panels ([`panel_cp`]): the exact weak oblique shock for compression and the exact
+//!   Prandtl–Meyer expansion ([`crate::gasdynamics::surface_pressure`]). Beyond detachment
+//!   (θ > θ_max) the shock stands off and the panel's pressure rises toward the stagnation
+//!   value; there a bridge linear in sin²θ joins the detachment pressure (at β_max) to the
+//!   modified-Newtonian `Cp_max` at θ = 90°, continuous with the attached value. (Newtonian
+//!   theory's own variable is sin²θ, Anderson §3.2.)
 //! * Compression, tangent wedge (Anderson, *Hypersonic and High-Temperature Gas Dynamics*,
 //!   2nd ed., eq. 14.11 and §14.4): `Cp = 2θ²[(γ+1)/4 + sqrt(((γ+1)/4)² + 1/K²)]`. Here
 //!   `K = βθ` with `β = sqrt(M² − 1)` (Van Dyke's unified supersonic–hypersonic similarity, so
@@ -15,6 +22,24 @@
 use super::AeroError;
 use crate::constants::GAMMA_AIR;
 use crate::gasdynamics::normal_shock::rayleigh_pitot_p02_p1;
+use crate::gasdynamics::oblique_shock::theta_max;
+use crate::gasdynamics::surface_pressure::shock_expansion_cp;
+
+/// Pressure coefficient of a sharp panel that turns a stream of `mach > 1` by `theta_rad`
+/// (compression positive): exact shock-expansion theory, and past detachment the bridge to
+/// the stagnation pressure (module doc).
+pub fn panel_cp(theta_rad: f64, mach: f64) -> f64 {
+    let g = GAMMA_AIR;
+    if let Some(cp) = shock_expansion_cp(mach, theta_rad, g) {
+        return cp;
+    }
+    let (t_max, b_max) = theta_max(mach, g);
+    let mn = mach * b_max.sin();
+    let cp_det = 2.0 / (g + 1.0) * 2.0 * (mn * mn - 1.0) / (mach * mach);
+    let s2 = |t: f64| t.min(std::f64::consts::FRAC_PI_2).sin().powi(2);
+    let w = ((s2(theta_rad) - s2(t_max)) / (1.0 - s2(t_max))).clamp(0.0, 1.0);
+    cp_det + w * (stagnation_cp_max(mach) - cp_det)
+}
 
 /// Newtonian pressure coefficient `Cp_max sin²θ` of a surface inclined by `theta_rad` to the
 /// flow (zero on shadowed surfaces, `θ ≤ 0`).
@@ -68,7 +93,7 @@ pub fn stagnation_cp_max(mach: f64) -> f64 {
 /// positive) at `beta = sqrt(M² − 1) > 0`: tangent wedge for compression, similarity
 /// Prandtl–Meyer for expansion. Continuous with slope `2/β` through `θ = 0`.
 #[inline]
-pub fn surface_cp(theta_rad: f64, beta: f64) -> f64 {
+pub fn tangent_wedge_cp(theta_rad: f64, beta: f64) -> f64 {
     const C: f64 = (GAMMA_AIR + 1.0) / 4.0;
     if theta_rad >= 0.0 {
         // 2θ²[C + sqrt(C² + 1/(βθ)²)], written without the 1/θ singularity.
@@ -98,14 +123,27 @@ mod tests {
     fn small_deflection_is_ackeret() {
         let beta = 3.0;
         let t = 1e-6;
-        assert!((surface_cp(t, beta) / (2.0 * t / beta) - 1.0).abs() < 1e-5);
-        assert!((surface_cp(-t, beta) / (-2.0 * t / beta) - 1.0).abs() < 1e-5);
+        assert!((tangent_wedge_cp(t, beta) / (2.0 * t / beta) - 1.0).abs() < 1e-5);
+        assert!((tangent_wedge_cp(-t, beta) / (-2.0 * t / beta) - 1.0).abs() < 1e-5);
+    }
+
+    #[test]
+    fn panel_is_continuous_through_detachment() {
+        // Just below and above θ_max the attached and bridged pressures meet: 1e-4 of Cp,
+        // the weak branch's vertical tangent there (Cp moves by about sqrt(Δθ)).
+        for &m in &[4.0, 8.0, 20.0] {
+            let (t, _) = theta_max(m, GAMMA_AIR);
+            let lo = panel_cp(t * (1.0 - 1e-9), m);
+            let hi = panel_cp(t * (1.0 + 1e-9), m);
+            assert!((hi / lo - 1.0).abs() < 1e-4, "M {m}: {lo} {hi}");
+            assert!(panel_cp(std::f64::consts::FRAC_PI_2, m) == stagnation_cp_max(m));
+        }
     }
 
     #[test]
     fn strong_shock_limit() {
         // K → ∞: Cp → (γ+1)θ² (Anderson eq. 14.12).
         let t = 0.2;
-        assert!((surface_cp(t, 1e6) / (2.4 * t * t) - 1.0).abs() < 1e-6);
+        assert!((tangent_wedge_cp(t, 1e6) / (2.4 * t * t) - 1.0).abs() < 1e-6);
     }
 }

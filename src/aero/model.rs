@@ -203,31 +203,38 @@ impl Aerodynamics {
         self.linear_part(cn_wing, cn_e, ca_wave, cn_wing + slope_e * d, d)
     }
 
-    /// Hypersonic panels (tangent wedge / Prandtl–Meyer), at `mach > 1`.
+    /// Hypersonic panels (exact oblique shock / Prandtl–Meyer), at `mach > 1`. The upper
+    /// surface carries the body's thickness as a ridge, its forward half inclined +δ_t and
+    /// its aft half −δ_t to the upper face ([`Planform::thickness_angle_rad`]), so that the
+    /// panels' zero-lift thickness drag at M 4 equals linear theory's there.
     fn hypersonic(&self, mach: f64, a: f64, d: f64) -> Part {
         let p = &self.planform;
         let v = &self.vehicle;
-        let beta = (mach * mach - 1.0).sqrt();
-        let cp = |theta: f64| hypersonic::surface_cp(theta, beta);
+        let cp = |theta: f64| hypersonic::panel_cp(theta, mach);
         let (fr, fn_) = (v.ramp_area_fraction, v.nozzle_area_fraction);
         let ff = 1.0 - fr - fn_;
         let cp_ramp = cp(a + v.ramp_angle_rad);
         let cp_flat = cp(a);
         let cp_nozzle = cp(a - v.nozzle_ramp_angle_rad);
         let cp_upper = cp(-a);
+        let dt = p.thickness_angle_rad;
+        let (cp_ridge_fwd, cp_ridge_aft) = (cp(-a + dt), cp(-a - dt));
+        let n_upper = 0.5 * (cp_ridge_fwd + cp_ridge_aft);
+        let ca_thickness = 0.5 * (cp_ridge_fwd - cp_ridge_aft) * dt.tan();
         let n_ramp = fr * cp_ramp;
         let n_flat = ff * cp_flat;
         let n_nozzle = fn_ * cp_nozzle;
         let flap_load = cp(a + d) - cp(-a - d);
         let n_elevon = p.elevon_fraction * (flap_load - (cp_flat - cp_upper));
         Part {
-            cn: n_ramp + n_flat + n_nozzle - cp_upper + n_elevon,
+            cn: n_ramp + n_flat + n_nozzle - n_upper + n_elevon,
             ca: n_ramp * v.ramp_angle_rad.tan() - n_nozzle * v.nozzle_ramp_angle_rad.tan()
-                + p.elevon_fraction * flap_load * d.sin(),
+                + p.elevon_fraction * flap_load * d.sin()
+                + ca_thickness,
             cm: -(n_ramp * self.arm(p.ramp_centroid_m)
                 + n_flat * self.arm(p.flat_centroid_m)
                 + n_nozzle * self.arm(p.nozzle_centroid_m)
-                - cp_upper * self.arm(p.centroid_m)
+                - n_upper * self.arm(p.centroid_m)
                 + n_elevon * self.arm(p.elevon_centroid_m)),
             ch: -0.5 * flap_load,
         }
@@ -257,7 +264,7 @@ impl Aerodynamics {
     /// Surface pressure coefficient of a flow turning `theta` at any Mach: Prandtl–Glauert
     /// thin-airfoil theory below 0.85, tangent wedge / Prandtl–Meyer above 1.2, blended between.
     fn surface_cp_any(theta: f64, mach: f64) -> f64 {
-        let sup = |m: f64| hypersonic::surface_cp(theta, (m * m - 1.0).sqrt());
+        let sup = |m: f64| hypersonic::tangent_wedge_cp(theta, (m * m - 1.0).sqrt());
         if mach <= TRANSONIC_START_MACH {
             subsonic::surface_cp(theta, mach)
         } else if mach < SUPERSONIC_START_MACH {

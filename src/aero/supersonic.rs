@@ -8,7 +8,8 @@
 //!   `CT/α² = π tan ε sqrt(1 − m²) / E²`; supersonic leading edges (`m ≥ 1`) give the
 //!   two-dimensional `4/β` and no suction. The suction is turned into vortex lift as in the
 //!   subsonic Polhamus analogy, `Kv = (CT/α²) / cos Λ_LE`, so the vortex lift fades to zero as the
-//!   leading edge becomes sonic. Both limits are continuous at `m = 1`.
+//!   leading edge becomes sonic. Both limits are continuous at `m = 1`; the suction's
+//!   square-root cusp there is faired over `0.7 ≤ m ≤ 1.3` ([`suction_root`]).
 //! * Thickness wave drag: the Sears–Haack body of the same length and volume, times the
 //!   wave-drag factor E_WD, relieved as the Mach cone closes onto the span:
 //!   `CD_t = CD_SH / sqrt(1 + (β b / 2l)²)` (slender-body value while the Mach cone spans the
@@ -63,14 +64,47 @@ pub fn elliptic_e_complementary(m1: f64) -> f64 {
 #[inline]
 pub fn delta_linear(beta: f64, tan_eps: f64, cos_sweep: f64) -> (f64, f64) {
     let m = beta * tan_eps;
+    // m1 = 1 − k² = m² for k = sqrt(1 − m²); E = π/2 from the sonic edge on (the clamp).
+    let e = elliptic_e_complementary(m * m);
+    let kv = PI * tan_eps * suction_root(m) / (e * e) / cos_sweep;
     if m < 1.0 {
-        // m1 = 1 − k² = m² for k = sqrt(1 − m²).
-        let e = elliptic_e_complementary(m * m);
-        let cn_alpha = 2.0 * PI * tan_eps / e;
-        let kv = PI * tan_eps * (1.0 - m * m).sqrt() / (e * e) / cos_sweep;
-        (cn_alpha, kv)
+        (2.0 * PI * tan_eps / e, kv)
     } else {
-        (4.0 / beta, 0.0)
+        (4.0 / beta, kv)
+    }
+}
+
+/// Half-width in `m = β tan ε` of the fairing of the suction factor `sqrt(1 − m²)` across the
+/// sonic leading edge: `m` from 0.6 to 1.4, Mach 2.32–4.98 for the default vehicle.
+pub const SONIC_EDGE_FAIRING: f64 = 0.4;
+
+/// The leading-edge suction factor `sqrt(1 − m²)` of linear theory, faired across the sonic
+/// leading edge. Linear theory's factor falls to zero at `m = 1` with an infinite slope, so
+/// the vortex lift has a square-root cusp there (a step of 0.01 in Mach moved CL by up to
+/// 3.8 %). Over `1 − w ≤ m ≤ 1 + w` ([`SONIC_EDGE_FAIRING`]) it is replaced by the cubic
+/// Hermite that starts with linear theory's value and slope at `m0 = 1 − w` and ends at zero
+/// with zero slope at `m = 1 + w`: C¹, monotone, with a steepest slope of 1.35 per unit `m`
+/// (linear theory's is 0.75 at `m0` and infinite at `m = 1`). The width is the narrowest
+/// that keeps each 0.01 step of Mach under 0.5 % of CL up to α 30° (0.3 gave 0.52 %). The vortex lift thus fades out
+/// just past the sonic edge rather than at it; leading-edge separation does persist a little
+/// beyond `m = 1` at incidence (Stanbrook & Squire, RAE Report Aero 2305, 1964, put the
+/// boundary near a normal leading-edge Mach number of 1).
+#[inline]
+pub fn suction_root(m: f64) -> f64 {
+    let w = SONIC_EDGE_FAIRING;
+    let m0 = 1.0 - w;
+    if m <= m0 {
+        (1.0 - m * m).max(0.0).sqrt()
+    } else if m >= 1.0 + w {
+        0.0
+    } else {
+        let y0 = (1.0 - m0 * m0).sqrt();
+        let slope0 = -m0 / y0;
+        let len = 2.0 * w;
+        let t = (m - m0) / len;
+        let h00 = (2.0 * t - 3.0) * t * t + 1.0;
+        let h10 = ((t - 2.0) * t + 1.0) * t;
+        y0 * h00 + len * slope0 * h10
     }
 }
 
@@ -107,7 +141,33 @@ mod tests {
         let below = delta_linear(beta * (1.0 - 1e-9), tan_eps, 0.28);
         let above = delta_linear(beta * (1.0 + 1e-9), tan_eps, 0.28);
         assert!((below.0 / above.0 - 1.0).abs() < 1e-6);
-        assert!(below.1.abs() < 1e-3 && above.1 == 0.0);
+        // The faired vortex lift is continuous through m = 1 and gone from m = 1 + w.
+        assert!((below.1 - above.1).abs() < 1e-6 && above.1 > 0.0);
+        let m_end = 1.0 + SONIC_EDGE_FAIRING;
+        assert_eq!(delta_linear(m_end / tan_eps, tan_eps, 0.28).1, 0.0);
+    }
+
+    #[test]
+    fn suction_fairing_is_c1_and_monotone() {
+        // Value and slope match linear theory at m0 (to the difference step's truncation,
+        // 1e-5) and the factor falls monotonically to 0 at m = 1 + w, never steeper than 1.35.
+        let w = SONIC_EDGE_FAIRING;
+        let m0 = 1.0 - w;
+        let h = 1e-7;
+        let lin = |m: f64| (1.0 - m * m).sqrt();
+        assert!((suction_root(m0 + h) - lin(m0 + h)).abs() < 1e-6);
+        let slope = (suction_root(m0 + h) - suction_root(m0)) / h;
+        assert!((slope - (lin(m0) - lin(m0 - h)) / h).abs() < 1e-5);
+        let n = 1000;
+        let mut prev = suction_root(m0);
+        for i in 1..=n {
+            let y = suction_root(m0 + 2.0 * w * f64::from(i) / f64::from(n));
+            assert!(y <= prev && y >= 0.0);
+            // 1.36: the cubic's steepest slope (1.35) plus the chord's discretisation.
+            assert!((prev - y) / (2.0 * w / f64::from(n)) < 1.36);
+            prev = y;
+        }
+        assert!(prev.abs() < 1e-12);
     }
 
     #[test]

@@ -147,6 +147,9 @@ pub struct Planform {
     pub nose_fraction: f64,
     /// Base area over S.
     pub base_fraction: f64,
+    /// Half-angle δ_t of the upper-surface ridge that carries the body's thickness in the
+    /// hypersonic panels (rad), from [`thickness_angle_rad`].
+    pub thickness_angle_rad: f64,
 }
 
 /// The centroid (fraction of the root chord from the apex) of the delta's band between
@@ -282,6 +285,11 @@ impl Vehicle {
             cd_wave_slender: self.wave_drag_factor * sears_haack_m2 / s,
             nose_fraction: std::f64::consts::PI * self.nose_radius_m.powi(2) / s,
             base_fraction: self.base_area_m2 / s,
+            thickness_angle_rad: thickness_angle_rad(
+                self.wave_drag_factor * sears_haack_m2 / s,
+                self.span_m,
+                self.reference_length_m,
+            ),
         }
     }
 }
@@ -311,4 +319,32 @@ mod tests {
         let e = v.validate().unwrap_err().to_string();
         assert!(e.contains("span_m"), "{e}");
     }
+}
+
+/// The half-angle δ_t (rad) of the hypersonic panels' thickness ridge (forward half +δ_t,
+/// aft half −δ_t on the upper face): the one whose exact shock-expansion drag at zero lift,
+/// `½[Cp(δ) − Cp(−δ)] tan δ`, equals the supersonic thickness wave drag `cd_wave_slender` ×
+/// its relief at M 4, where the blend into the panels starts; so the two regimes' zero-lift
+/// thickness drags meet there. Started from linear theory's `δ = sqrt(CD_t β / 2)` (the
+/// ridge's Ackeret drag `2δ²/β`) and refined by the fixed point `δ ← δ sqrt(CD_t / D(δ))`,
+/// which converges because D grows a little faster than δ² (to 1e-12 in under 20 steps).
+pub fn thickness_angle_rad(cd_wave_slender: f64, span_m: f64, length_m: f64) -> f64 {
+    let m = super::model::HYPERSONIC_START_MACH;
+    let beta = (m * m - 1.0).sqrt();
+    let target = cd_wave_slender * super::supersonic::wave_drag_relief(beta, span_m, length_m);
+    if target <= 0.0 {
+        return 0.0;
+    }
+    let cp = |t: f64| super::hypersonic::panel_cp(t, m);
+    let drag = |d: f64| 0.5 * (cp(d) - cp(-d)) * d.tan();
+    let mut d = (target * beta / 2.0).sqrt();
+    for _ in 0..50 {
+        let next = d * (target / drag(d)).sqrt();
+        let done = (next / d - 1.0).abs() < 1e-12;
+        d = next;
+        if done {
+            break;
+        }
+    }
+    d
 }

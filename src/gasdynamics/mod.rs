@@ -6,6 +6,7 @@
 //! * [`mod@normal_shock`] and [`mod@oblique_shock`]: Rankine–Hugoniot jumps, the weak and strong
 //!   oblique shock and its detachment (NACA 1135).
 //! * [`prandtl_meyer`]: the expansion fan's turning angle and its inverse (NACA 1135).
+//! * [`surface_pressure`]: the exact shock-expansion pressure on a panel that turns the flow.
 //! * [`mod@fanno`] and [`mod@rayleigh`]: constant-area flow with friction or with heat addition,
 //!   referred to the sonic state (Shapiro 1953, chs. 6 and 7).
 //! * [`mod@influence`]: Shapiro's influence coefficients of generalized one-dimensional flow
@@ -25,6 +26,7 @@ pub mod normal_shock;
 pub mod oblique_shock;
 pub mod prandtl_meyer;
 pub mod rayleigh;
+pub mod surface_pressure;
 
 pub use duct::{integrate_duct, DuctEnd, DuctModel, DuctState};
 pub use error::GasdynError;
