@@ -294,33 +294,6 @@ impl Vehicle {
     }
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn defaults_are_valid_and_slender() {
-        let v = Vehicle::default();
-        v.validate().unwrap();
-        let p = v.planform();
-        assert!((p.root_chord_m - 52.0).abs() < 1e-12);
-        assert!((p.apex_m - 13.0).abs() < 1e-12);
-        // 74° leading-edge sweep.
-        assert!((p.cos_sweep.acos().to_degrees() - 73.9).abs() < 0.1);
-        assert!(p.ramp_centroid_m < p.centroid_m && p.centroid_m < p.nozzle_centroid_m);
-    }
-
-    #[test]
-    fn bad_parameter_is_named() {
-        let v = Vehicle {
-            span_m: -1.0,
-            ..Vehicle::default()
-        };
-        let e = v.validate().unwrap_err().to_string();
-        assert!(e.contains("span_m"), "{e}");
-    }
-}
-
 /// The half-angle δ_t (rad) of the hypersonic panels' thickness ridge (forward half +δ_t,
 /// aft half −δ_t on the upper face): the one whose exact shock-expansion drag at zero lift,
 /// `½[Cp(δ) − Cp(−δ)] tan δ`, equals the supersonic thickness wave drag `cd_wave_slender` ×
@@ -347,4 +320,31 @@ pub fn thickness_angle_rad(cd_wave_slender: f64, span_m: f64, length_m: f64) -> 
         }
     }
     d
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn defaults_are_valid_and_slender() {
+        let v = Vehicle::default();
+        v.validate().unwrap();
+        let p = v.planform();
+        assert!((p.root_chord_m - 52.0).abs() < 1e-12);
+        assert!((p.apex_m - 13.0).abs() < 1e-12);
+        // 74° leading-edge sweep.
+        assert!((p.cos_sweep.acos().to_degrees() - 73.9).abs() < 0.1);
+        assert!(p.ramp_centroid_m < p.centroid_m && p.centroid_m < p.nozzle_centroid_m);
+    }
+
+    #[test]
+    fn bad_parameter_is_named() {
+        let v = Vehicle {
+            span_m: -1.0,
+            ..Vehicle::default()
+        };
+        let e = v.validate().unwrap_err().to_string();
+        assert!(e.contains("span_m"), "{e}");
+    }
 }

@@ -133,6 +133,8 @@ pub fn guidance_inputs(nav: &Navigation, thrust_n: f64, isp_s: f64) -> GuidanceI
         specific_impulse_s: isp_s,
         thrust_axial_n: thrust_n,
         air_flow_kg_s: 0.0,
+        // The harness's engine is ideal (thrust linear in throttle down to 0): no floor.
+        min_throttle: 0.0,
     }
 }
 
