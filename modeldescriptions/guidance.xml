@@ -93,6 +93,8 @@
     <!-- 61 --><ScalarVariable name="phase" valueReference="60" description="Flight phase: 0 takeoff roll, 1 rotation, 2 climb, 3 constant-q, 4 transition, 5 rocket ascent, 6 coast, 7 insertion, 8 done" causality="output" variability="discrete" initial="calculated"><Integer/></ScalarVariable>
     <!-- 62 --><ScalarVariable name="mission_complete" valueReference="61" description="The target orbit is reached" causality="output" variability="discrete" initial="calculated"><Boolean/></ScalarVariable>
     <!-- 63 --><ScalarVariable name="min_throttle" valueReference="62" description="The engine's lowest running throttle (connect from the engine's min_throttle; start: the default engines' 10/100 bar); no throttle command falls inside (0, min_throttle)" causality="input" variability="discrete"><Real min="0" max="0.999" start="0.1"/></ScalarVariable>
+    <!-- 64 --><ScalarVariable name="periapsis_altitude_m" valueReference="63" description="Osculating periapsis altitude above the equatorial radius (from vehicle_dynamics)" causality="input" variability="continuous"><Real unit="m" start="0"/></ScalarVariable>
+    <!-- 65 --><ScalarVariable name="j2_periapsis_altitude_m" valueReference="64" description="Lowest altitude over one J2 revolution (from vehicle_dynamics): the target periapsis means this; the insertion aims the osculating periapsis higher by periapsis_altitude_m - j2_periapsis_altitude_m" causality="input" variability="continuous"><Real unit="m" start="0"/></ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>

@@ -84,6 +84,8 @@
     <!-- 55 --><ScalarVariable name="velocity_eci_z_m_s" valueReference="54" description="ECI velocity z" causality="output" variability="continuous" initial="calculated"><Real unit="m/s"/></ScalarVariable>
     <!-- 56 --><ScalarVariable name="on_ground" valueReference="55" description="Rolling on the runway" causality="output" variability="discrete" initial="calculated"><Boolean/></ScalarVariable>
     <!-- 57 --><ScalarVariable name="propellant_exhausted" valueReference="56" description="The usable propellant is used up" causality="output" variability="discrete" initial="calculated"><Boolean/></ScalarVariable>
+    <!-- 58 --><ScalarVariable name="j2_periapsis_altitude_m" valueReference="57" description="Lowest altitude above the equatorial radius over one revolution propagated with J2 (the periapsis a user means; osculating value when far from orbit or without J2)" causality="output" variability="continuous" initial="calculated"><Real unit="m"/></ScalarVariable>
+    <!-- 59 --><ScalarVariable name="j2_apoapsis_altitude_m" valueReference="58" description="Highest altitude above the equatorial radius over one revolution propagated with J2 (osculating value when far from orbit or without J2)" causality="output" variability="continuous" initial="calculated"><Real unit="m"/></ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -119,6 +121,8 @@
       <Unknown index="55" dependencies=""/>
       <Unknown index="56" dependencies=""/>
       <Unknown index="57" dependencies=""/>
+      <Unknown index="58" dependencies=""/>
+      <Unknown index="59" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="26"/>
@@ -153,6 +157,8 @@
       <Unknown index="55"/>
       <Unknown index="56"/>
       <Unknown index="57"/>
+      <Unknown index="58"/>
+      <Unknown index="59"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

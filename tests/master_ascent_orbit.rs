@@ -30,6 +30,7 @@ fn regress_master_ascent_reaches_orbit() {
             "vehicle_dynamics.dynamic_pressure_pa".into(),
             "guidance.throttle".into(),
             "engine.min_throttle".into(),
+            "vehicle_dynamics.j2_periapsis_altitude_m".into(),
         ],
         ..Options::default()
     };
@@ -42,12 +43,15 @@ fn regress_master_ascent_reaches_orbit() {
         s.stop_reason
     );
     let last = t.rows.last().unwrap();
-    let (periapsis_m, apoapsis_m) = (last[1], last[2]);
-    // Tolerances of issue 6's guidance requirements (periapsis within 2 km, apoapsis within
-    // 10 km of the target); the measured run (README.md) is within 20 m of both.
+    let (apoapsis_m, j2_periapsis_m) = (last[2], last[6]);
+    // Issue 11: the target periapsis is the lowest altitude under J2 (the osculating one at
+    // insertion is about 7.7 km higher). Within 1 km of the target (the issue's bound on
+    // the lowest altitude over 10 orbits, tests/python/test_vehicle_dynamics_fmu.py); the
+    // apoapsis within issue 6's 10 km. The measured run (README.md) is within 0.1 km of both.
     assert!(
-        (periapsis_m - 100e3).abs() <= 2e3,
-        "periapsis {periapsis_m} m at t = {} s",
+        (j2_periapsis_m - 100e3).abs() <= 1e3,
+        "J2 periapsis {j2_periapsis_m} m (osculating {}) at t = {} s",
+        last[1],
         s.end_time_s
     );
     assert!(

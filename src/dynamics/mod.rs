@@ -5,6 +5,7 @@
 //! wings-level in the vertical plane of its Earth-relative velocity. Forces arrive as
 //! inputs (thrust in body axes, lift and drag in wind axes) and are held over each step.
 
+pub mod apsides_j2;
 pub mod earth;
 pub mod frames;
 pub mod gravity;

@@ -93,6 +93,11 @@ pub struct GuidanceInputs {
     /// The engine's lowest running throttle (0: no floor); no command falls inside
     /// (0, min_throttle) ([`super::floor`]).
     pub min_throttle: f64,
+    /// Osculating periapsis altitude above the equatorial radius (m).
+    pub periapsis_altitude_m: f64,
+    /// Lowest altitude above the equatorial radius over one J2 revolution (m), from
+    /// vehicle_dynamics; the periapsis target means this one ([`super::phases::Context`]).
+    pub j2_periapsis_altitude_m: f64,
 }
 
 impl GuidanceInputs {
@@ -118,6 +123,8 @@ impl GuidanceInputs {
             "thrust_axial_n" => &mut self.thrust_axial_n,
             "air_flow_kg_s" => &mut self.air_flow_kg_s,
             "min_throttle" => &mut self.min_throttle,
+            "periapsis_altitude_m" => &mut self.periapsis_altitude_m,
+            "j2_periapsis_altitude_m" => &mut self.j2_periapsis_altitude_m,
             "on_ground" => {
                 self.on_ground = value != 0.0;
                 return Ok(());
@@ -149,6 +156,9 @@ impl GuidanceInputs {
             ("specific_impulse_s", self.specific_impulse_s),
             ("thrust_axial_n", self.thrust_axial_n),
             ("air_flow_kg_s", self.air_flow_kg_s),
+            ("min_throttle", self.min_throttle),
+            ("periapsis_altitude_m", self.periapsis_altitude_m),
+            ("j2_periapsis_altitude_m", self.j2_periapsis_altitude_m),
         ];
         if !(0.0..1.0).contains(&self.min_throttle) {
             return Err(GuidanceError::Input {

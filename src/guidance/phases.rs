@@ -43,7 +43,8 @@ pub struct Context {
     pub planar: PlanarState,
     /// The air-data state.
     pub air: AirState,
-    /// Target periapsis and apoapsis radii (m).
+    /// Target periapsis radius of the osculating conic (m): the target periapsis altitude,
+    /// raised by the osculating periapsis minus the J2 lowest altitude of the current orbit.
     pub r_p_m: f64,
     /// Target apoapsis radius (m).
     pub r_a_m: f64,
@@ -89,7 +90,12 @@ impl Context {
                 thrust_n: inp.thrust_axial_n,
                 altitude_m: inp.altitude_m,
             },
-            r_p_m: EQUATORIAL_RADIUS_M + p.target_periapsis_altitude_m,
+            // The target periapsis is the lowest altitude under J2: aim the osculating conic
+            // higher by what J2 takes off the current orbit's osculating periapsis (0 when
+            // vehicle_dynamics does not publish it, or far from orbit).
+            r_p_m: EQUATORIAL_RADIUS_M
+                + p.target_periapsis_altitude_m
+                + (inp.periapsis_altitude_m - inp.j2_periapsis_altitude_m),
             r_a_m: EQUATORIAL_RADIUS_M + p.target_apoapsis_altitude_m,
             dv_this_step_m_s: inp.thrust_axial_n.max(0.0) / mass * step_s,
             full_accel_m_s2: if g.full_thrust_n > 0.0 {

@@ -135,6 +135,9 @@ pub fn guidance_inputs(nav: &Navigation, thrust_n: f64, isp_s: f64) -> GuidanceI
         air_flow_kg_s: 0.0,
         // The harness's engine is ideal (thrust linear in throttle down to 0): no floor.
         min_throttle: 0.0,
+        // Osculating periapsis target (the J2 correction off): both 0.
+        periapsis_altitude_m: 0.0,
+        j2_periapsis_altitude_m: 0.0,
     }
 }
 

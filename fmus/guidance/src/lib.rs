@@ -20,7 +20,8 @@ pub fn inputs(v: &Values) -> GuidanceInputs {
         altitude_m, speed_m_s, flight_path_angle_rad, pitch_rad, pitch_rate_rad_s, mach,
         dynamic_pressure_pa, ambient_temperature_k, mass_kg, position_eci_x_m, position_eci_y_m,
         position_eci_z_m, velocity_eci_x_m_s, velocity_eci_y_m_s, velocity_eci_z_m_s, on_ground,
-        specific_impulse_s, thrust_axial_n, air_flow_kg_s, min_throttle,
+        specific_impulse_s, thrust_axial_n, air_flow_kg_s, min_throttle, periapsis_altitude_m,
+        j2_periapsis_altitude_m,
     } }
 }
 

@@ -73,4 +73,6 @@ arcc::fmi2_variables! {
     mission_complete: Boolean, Output, Discrete, "", start None, "The target orbit is reached", deps [];
     // Added after the outputs to keep the value references of the table above
     min_throttle: Real, Input, Discrete, "", start Some(arcc::engine::RocketEngineParams::DEFAULT.chamber_pressure_min_pa / arcc::engine::RocketEngineParams::DEFAULT.chamber_pressure_max_pa), min 0.0, max 0.999, "The engine's lowest running throttle (connect from the engine's min_throttle; start: the default engines' 10/100 bar); no throttle command falls inside (0, min_throttle)";
+    periapsis_altitude_m: Real, Input, Continuous, "m", start Some(0.0), "Osculating periapsis altitude above the equatorial radius (from vehicle_dynamics)";
+    j2_periapsis_altitude_m: Real, Input, Continuous, "m", start Some(0.0), "Lowest altitude over one J2 revolution (from vehicle_dynamics): the target periapsis means this; the insertion aims the osculating periapsis higher by periapsis_altitude_m - j2_periapsis_altitude_m";
 }

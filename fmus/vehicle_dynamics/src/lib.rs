@@ -41,6 +41,21 @@ impl CoreModel for Mapping {
 
     fn outputs(vehicle: &mut Vehicle, v: &mut Values) -> Result<(), ModelError> {
         let nav = vehicle.navigation()?;
+        // The J2 apsides are a pure function of the ECI state: when the state published last
+        // time is bit for bit the same (outputs read again after new inputs), keep them.
+        let eci = |v: &Values| {
+            [
+                Vr::position_eci_x_m,
+                Vr::position_eci_y_m,
+                Vr::position_eci_z_m,
+                Vr::velocity_eci_x_m_s,
+                Vr::velocity_eci_y_m_s,
+                Vr::velocity_eci_z_m_s,
+            ]
+            .map(|r| v.real(r).to_bits())
+        };
+        let before = eci(v);
+        let seen = v.real(Vr::j2_periapsis_altitude_m) != 0.0;
         arcc::write_fields! { v, nav, Vr, [
             altitude_m, latitude_rad, longitude_rad, downrange_m, speed_m_s, inertial_speed_m_s,
             flight_path_angle_rad, heading_rad, pitch_rad, pitch_rate_rad_s, alpha_rad, mach,
@@ -50,6 +65,25 @@ impl CoreModel for Mapping {
             position_eci_x_m, position_eci_y_m, position_eci_z_m, velocity_eci_x_m_s,
             velocity_eci_y_m_s, velocity_eci_z_m_s, on_ground, propellant_exhausted,
         ] }
+        if seen && eci(v) == before {
+            return Ok(());
+        }
+        let j2 = arcc::dynamics::apsides_j2::published(
+            [
+                nav.position_eci_x_m,
+                nav.position_eci_y_m,
+                nav.position_eci_z_m,
+            ],
+            [
+                nav.velocity_eci_x_m_s,
+                nav.velocity_eci_y_m_s,
+                nav.velocity_eci_z_m_s,
+            ],
+            (nav.periapsis_altitude_m, nav.apoapsis_altitude_m),
+            vehicle.params.j2_enabled,
+        );
+        v.set_real(Vr::j2_periapsis_altitude_m, j2.periapsis_altitude_m);
+        v.set_real(Vr::j2_apoapsis_altitude_m, j2.apoapsis_altitude_m);
         Ok(())
     }
 

@@ -65,4 +65,7 @@ arcc::fmi2_variables! {
     velocity_eci_z_m_s: Real, Output, Continuous, "m/s", start None, "ECI velocity z", deps [];
     on_ground: Boolean, Output, Discrete, "", start None, "Rolling on the runway", deps [];
     propellant_exhausted: Boolean, Output, Discrete, "", start None, "The usable propellant is used up", deps [];
+    // Added at the end to keep the value references above (issue 11)
+    j2_periapsis_altitude_m: Real, Output, Continuous, "m", start None, "Lowest altitude above the equatorial radius over one revolution propagated with J2 (the periapsis a user means; osculating value when far from orbit or without J2)", deps [];
+    j2_apoapsis_altitude_m: Real, Output, Continuous, "m", start None, "Highest altitude above the equatorial radius over one revolution propagated with J2 (osculating value when far from orbit or without J2)", deps [];
 }
