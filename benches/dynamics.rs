@@ -47,5 +47,24 @@ fn bench(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, bench);
+/// The J2 apsides vehicle_dynamics publishes in orbit (issue 11): one revolution of RK4.
+fn bench_j2_apsides(c: &mut Criterion) {
+    use arcc::dynamics::apsides_j2::published;
+    // A 100 x 400 km, 30° orbit at its periapsis.
+    let (rp, ra) = (6_478_137.0_f64, 6_778_137.0_f64);
+    let vp = (2.0 * 3.986_004_418e14 * ra / (rp * (rp + ra))).sqrt();
+    let (s, co) = 30f64.to_radians().sin_cos();
+    c.bench_function("dynamics/j2_apsides_one_revolution", |b| {
+        b.iter(|| {
+            published(
+                std::hint::black_box([rp, 0.0, 0.0]),
+                [0.0, vp * co, vp * s],
+                (100e3, 400e3),
+                true,
+            )
+        })
+    });
+}
+
+criterion_group!(benches, bench, bench_j2_apsides);
 criterion_main!(benches);

@@ -9,7 +9,7 @@
 //! | transonic | `0.85 < M < 1.2` | smooth blend of the two bounding solutions, with the drag rise ([`model`]) |
 //! | supersonic | `1.2 ≤ M ≤ 4` | Ackeret / conical linear theory, thickness wave drag ([`supersonic`]) |
 //! | supersonic–hypersonic | `4 < M < 6` | smooth blend |
-//! | hypersonic | `M ≥ 6` | tangent wedge + Prandtl–Meyer panels ([`hypersonic`]) |
+//! | hypersonic | `M ≥ 6` | exact oblique-shock / Prandtl–Meyer panels with a thickness ridge ([`hypersonic`]) |
 //!
 //! In every regime: turbulent skin friction with compressibility ([`friction`]), base drag,
 //! the blunt-nose drag, elevon effectiveness and hinge moment, and jet interference ([`jet`]).

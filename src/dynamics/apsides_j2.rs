@@ -68,7 +68,7 @@ pub fn j2_apsides_with_steps(
     steps: usize,
 ) -> Option<J2Apsides> {
     let energy = 0.5 * v.norm_squared() - GM_M3_S2 / r.norm();
-    if !(energy < 0.0) || steps < 3 {
+    if energy.is_nan() || energy >= 0.0 || steps < 3 {
         return None;
     }
     let a = -GM_M3_S2 / (2.0 * energy);

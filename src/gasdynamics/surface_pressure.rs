@@ -12,7 +12,8 @@
 //!   step on θ–β–M ([`theta_from_beta`]) restores them. Checked against the bracketed root
 //!   of [`super::oblique_shock`] in the tests below.
 //! * The jump: `p2/p1 = 1 + 2γ/(γ+1)(M² sin²β − 1)` (NACA 1135 eq. 93).
-//! * Expansion: `ν(M2) = ν(M1) + |θ|` ([`super::prandtl_meyer`]) and the isentropic
+//! * Expansion: `ν(M2) = ν(M1) + |θ|` ([`super::prandtl_meyer`], inverted by a safeguarded
+//!   Newton iteration here) and the isentropic
 //!   `p2/p1 = (p0/p)(M1) / (p0/p)(M2)`; past ν_max the flow has expanded to vacuum, p2 = 0.
 //! * Below |θ| = [`SMALL_TURN_RAD`], where the closed form loses digits to cancellation,
 //!   Busemann's second-order expansion, the same for both signs (Anderson, *Modern
@@ -92,11 +93,53 @@ pub fn expansion_p2_p1(mach1: f64, turn_rad: f64, gamma: f64) -> f64 {
     if nu2 >= prandtl_meyer_max_rad(gamma) {
         return 0.0;
     }
-    match mach_from_prandtl_meyer(nu2, gamma) {
-        Ok(m2) => p0_p(mach1, gamma) / p0_p(m2, gamma),
-        // Within rounding of ν_max (M2 beyond 1e12): vacuum.
-        Err(_) => 0.0,
+    let m2 = mach_after_turn(mach1, nu2, gamma);
+    p0_p(mach1, gamma) / p0_p(m2, gamma)
+}
+
+/// Newton iterations allowed in [`mach_after_turn`]: it converges in 4–7; the limit only
+/// stops a pathological case, which then keeps the bisection-safeguarded iterate.
+const PM_MAX_ITERATIONS: usize = 60;
+
+/// The Mach number (> `mach1`) whose Prandtl–Meyer angle is `nu2_rad` (ν(M1) ≤ ν2 < ν_max):
+/// Newton's method on ν in `s = sqrt(M² − 1)`, where `dν/ds = s²(1 − 1/r)/((1 + s²/r)(1 + s²))`
+/// with `r = (γ+1)/(γ−1)`, safeguarded by bisection on the bracket `[s1, s_hi]`; `s_hi`
+/// starts from the large-M expansion `ν ≈ ν_max − (r − 1)/s` (which ν exceeds) and doubles
+/// until it brackets. The same root as [`mach_from_prandtl_meyer`] (Brent) to 1e-12
+/// (test below), in fewer evaluations of ν (quadratic convergence from a bracket).
+fn mach_after_turn(mach1: f64, nu2_rad: f64, gamma: f64) -> f64 {
+    let r = (gamma + 1.0) / (gamma - 1.0);
+    let rs = r.sqrt();
+    let nu = |s: f64| rs * (s / rs).atan() - s.atan();
+    let mut lo = (mach1 * mach1 - 1.0).max(0.0).sqrt();
+    let mut hi = ((r - 1.0) / (prandtl_meyer_max_rad(gamma) - nu2_rad)).max(2.0 * lo + 1.0);
+    while nu(hi) < nu2_rad {
+        if hi > 1e12 {
+            return mach_from_prandtl_meyer(nu2_rad, gamma).unwrap_or(f64::INFINITY);
+        }
+        hi *= 2.0;
     }
+    let mut s = 0.5 * (lo + hi);
+    for _ in 0..PM_MAX_ITERATIONS {
+        let f = nu(s) - nu2_rad;
+        if f < 0.0 {
+            lo = s;
+        } else {
+            hi = s;
+        }
+        let s2 = s * s;
+        let d = s2 * (1.0 - 1.0 / r) / ((1.0 + s2 / r) * (1.0 + s2));
+        let mut next = s - f / d;
+        if !(next > lo && next < hi) {
+            next = 0.5 * (lo + hi);
+        }
+        let done = (next - s).abs() <= 1e-15 * s;
+        s = next;
+        if done || hi - lo <= 1e-15 * hi {
+            break;
+        }
+    }
+    (1.0 + s * s).sqrt()
 }
 
 /// The pressure coefficient `(p2/p1 − 1)/(γM²/2)` of a turn `theta_rad` at `mach1 > 1` by
@@ -136,6 +179,23 @@ mod tests {
                 );
             }
             assert!(weak_shock_beta_rad(m, t_max * 1.001, 1.4).is_none());
+        }
+    }
+
+    #[test]
+    fn newton_expansion_matches_brent() {
+        // The same root as mach_from_prandtl_meyer (Brent) to 1e-12 relative (both converge
+        // to rounding; dν/dM → 0 at high M magnifies an ulp of ν there).
+        for &m1 in &[1.2, 2.0, 4.0, 10.0, 25.0] {
+            for &turn in &[1e-4, 0.01, 0.1, 0.5, 1.0] {
+                let nu2 = prandtl_meyer_rad(m1, 1.4) + turn;
+                if nu2 >= prandtl_meyer_max_rad(1.4) {
+                    continue;
+                }
+                let a = mach_after_turn(m1, nu2, 1.4);
+                let b = mach_from_prandtl_meyer(nu2, 1.4).unwrap();
+                assert!((a / b - 1.0).abs() < 1e-12, "M1 {m1} turn {turn}: {a} {b}");
+            }
         }
     }
 
