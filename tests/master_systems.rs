@@ -52,7 +52,9 @@ fn regress_four_fmu_ascent_wiring_runs() {
         &[],
     )
     .unwrap();
-    assert_eq!(w.links.len(), 41);
+    // 41 connections, plus issue 11's engine.min_throttle -> guidance and the osculating and
+    // J2 periapsis vehicle_dynamics -> guidance.
+    assert_eq!(w.links.len(), 44);
     let opts = Options {
         stop_time_s: Some(5.0),
         stop_when: vec!["guidance.mission_complete".into()],
