@@ -47,6 +47,9 @@ def script() -> dict:
         "specific_impulse_s": np.full_like(t, 440.0),
         "thrust_axial_n": np.full_like(t, 5.15e6),
         "air_flow_kg_s": np.zeros_like(t),
+        # The engine's throttle floor (issue 11), given to both runs: the FMU's start value
+        # is the default engines' 0.1, the CLI's default GuidanceInputs has 0 (no floor).
+        "min_throttle": np.full_like(t, 0.1),
     }
 
 
