@@ -86,6 +86,7 @@
     <!-- 62 --><ScalarVariable name="station_e_mach" valueReference="61" description="Mach number at station e (end of the external expansion)" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
     <!-- 63 --><ScalarVariable name="thrust_scale" valueReference="62" description="Factor on the thrust, forces and moment (dispersion studies; the flows follow thrust over Isp)" causality="parameter" variability="fixed" initial="exact"><Real min="0.5" max="2" start="1"/></ScalarVariable>
     <!-- 64 --><ScalarVariable name="isp_scale" valueReference="63" description="Factor on the specific impulse (dispersion studies: the propellant flows are divided by it)" causality="parameter" variability="fixed" initial="exact"><Real min="0.5" max="2" start="1"/></ScalarVariable>
+    <!-- 65 --><ScalarVariable name="min_throttle" valueReference="64" description="Lowest running throttle, chamber_pressure_min_pa / chamber_pressure_max_pa: a throttle in (0, min_throttle) runs at min_throttle (docs/interfaces.md, throttle floor)" causality="output" variability="discrete" initial="calculated"><Real/></ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -121,6 +122,7 @@
       <Unknown index="60" dependencies="23 24 25 26 27 28 29 30"/>
       <Unknown index="61" dependencies="23 24 25 26 27 28 29 30"/>
       <Unknown index="62" dependencies="23 24 25 26 27 28 29 30"/>
+      <Unknown index="65" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="31"/>
@@ -155,6 +157,7 @@
       <Unknown index="60"/>
       <Unknown index="61"/>
       <Unknown index="62"/>
+      <Unknown index="65"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

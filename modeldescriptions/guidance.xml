@@ -97,6 +97,9 @@
     <!-- 65 --><ScalarVariable name="airbreathing_rocket_mach" valueReference="64" description="Mach number from which airbreathing_rocket_throttle applies" causality="parameter" variability="fixed" initial="exact"><Real min="0" start="3"/></ScalarVariable>
     <!-- 66 --><ScalarVariable name="thrust_normal_n" valueReference="65" description="Engine force along body z, upward (an ARCC's nozzle ramp), counted with the lift by the flight-path law" causality="input" variability="continuous"><Real unit="N" start="0"/></ScalarVariable>
     <!-- 67 --><ScalarVariable name="duct_equivalence_ratio" valueReference="66" description="Overall equivalence ratio of the engine's duct air with all its hydrogen: airbreathing_equivalence_ratio times the throttle (ARCC engines; a pure rocket ignores it)" causality="output" variability="discrete" initial="calculated"><Real/></ScalarVariable>
+    <!-- 68 --><ScalarVariable name="min_throttle" valueReference="67" description="The engine's lowest running throttle (connect from the engine's min_throttle; start: the default engines' 10/100 bar); no throttle command falls inside (0, min_throttle)" causality="input" variability="discrete"><Real min="0" max="0.999" start="0.1"/></ScalarVariable>
+    <!-- 69 --><ScalarVariable name="periapsis_altitude_m" valueReference="68" description="Osculating periapsis altitude above the equatorial radius (from vehicle_dynamics)" causality="input" variability="continuous"><Real unit="m" start="0"/></ScalarVariable>
+    <!-- 70 --><ScalarVariable name="j2_periapsis_altitude_m" valueReference="69" description="Lowest altitude over one J2 revolution (from vehicle_dynamics): the target periapsis means this; the insertion aims the osculating periapsis higher by periapsis_altitude_m - j2_periapsis_altitude_m" causality="input" variability="continuous"><Real unit="m" start="0"/></ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>

@@ -91,6 +91,8 @@
     <!-- 62 --><ScalarVariable name="lh2_flow_kg_s" valueReference="61" description="LH2 flow leaving the vehicle (drawn from the LH2 tank)" causality="input" variability="continuous"><Real unit="kg/s" min="0" start="0"/></ScalarVariable>
     <!-- 63 --><ScalarVariable name="lox_remaining_kg" valueReference="62" description="LOX left (0 with a common tank)" causality="output" variability="continuous" initial="calculated"><Real unit="kg"/></ScalarVariable>
     <!-- 64 --><ScalarVariable name="lh2_remaining_kg" valueReference="63" description="LH2 left (0 with a common tank)" causality="output" variability="continuous" initial="calculated"><Real unit="kg"/></ScalarVariable>
+    <!-- 65 --><ScalarVariable name="j2_periapsis_altitude_m" valueReference="64" description="Lowest altitude above the equatorial radius over one revolution propagated with J2 (the periapsis a user means; osculating value when far from orbit or without J2)" causality="output" variability="continuous" initial="calculated"><Real unit="m"/></ScalarVariable>
+    <!-- 66 --><ScalarVariable name="j2_apoapsis_altitude_m" valueReference="65" description="Highest altitude above the equatorial radius over one revolution propagated with J2 (osculating value when far from orbit or without J2)" causality="output" variability="continuous" initial="calculated"><Real unit="m"/></ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -128,6 +130,8 @@
       <Unknown index="57" dependencies=""/>
       <Unknown index="63" dependencies=""/>
       <Unknown index="64" dependencies=""/>
+      <Unknown index="65" dependencies=""/>
+      <Unknown index="66" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="26"/>
@@ -164,6 +168,8 @@
       <Unknown index="57"/>
       <Unknown index="63"/>
       <Unknown index="64"/>
+      <Unknown index="65"/>
+      <Unknown index="66"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -129,6 +129,8 @@ def summarize(rows):
         "insertion_orbit": {
             "periapsis_altitude_m": col(rows, "vehicle_dynamics.periapsis_altitude_m")[-1],
             "apoapsis_altitude_m": col(rows, "vehicle_dynamics.apoapsis_altitude_m")[-1],
+            "j2_periapsis_altitude_m": col(rows, "vehicle_dynamics.j2_periapsis_altitude_m", float("nan"))[-1],
+            "j2_apoapsis_altitude_m": col(rows, "vehicle_dynamics.j2_apoapsis_altitude_m", float("nan"))[-1],
             "inclination_deg": col(rows, "vehicle_dynamics.inclination_rad")[-1] * 180 / math.pi,
         },
         "losses": losses,
@@ -204,9 +206,10 @@ def main():
     Path(f"{stem}_summary.json").write_text(json.dumps(s, indent=2) + "\n")
     Path(f"{stem}_path.svg").write_text(path_svg(rows))
     o = s["insertion_orbit"]
-    print(f"{src}: {'orbit' if s['mission_complete'] else 'NO ORBIT'} "
-          f"{o['periapsis_altitude_m'] / 1e3:.2f} x {o['apoapsis_altitude_m'] / 1e3:.2f} km "
-          f"at t = {s['stop_time_s']:.1f} s")
+    print(f"{src}: {'orbit' if s['mission_complete'] else 'NO ORBIT'} at t = {s['stop_time_s']:.1f} s: "
+          f"lowest x highest altitude under J2 {o['j2_periapsis_altitude_m'] / 1e3:.2f} x "
+          f"{o['j2_apoapsis_altitude_m'] / 1e3:.2f} km (osculating {o['periapsis_altitude_m'] / 1e3:.2f} x "
+          f"{o['apoapsis_altitude_m'] / 1e3:.2f} km)")
     print(f"  propellant used {s['propellant_used_kg'] / 1e3:.1f} t of {s['gross_mass_kg'] / 1e3:.0f} t gross "
           f"(fraction {s['propellant_mass_fraction_used']:.3f}; LOX {s['lox_used_kg'] / 1e3:.1f} t, "
           f"LH2 {s['lh2_used_kg'] / 1e3:.1f} t), {s['propellant_left_kg'] / 1e3:.1f} t left")

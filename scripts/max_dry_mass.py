@@ -4,8 +4,9 @@ bisection over `vehicle_dynamics.dry_mass_kg` with `arcc run`, the propellant lo
 gross mass minus the dry mass (split between the tanks in the ratio of the system's ascent.ssv
 when it has separate tanks).
 
-A run "reaches orbit" when it ends on `guidance.mission_complete` within 2 km of the target
-periapsis and 10 km of the target apoapsis (the ascent's requirement).
+A run "reaches orbit" when it ends on `guidance.mission_complete` with its lowest altitude under
+J2 (`vehicle_dynamics.j2_periapsis_altitude_m`, the periapsis the guidance targets) within 2 km
+of 100 km and its apoapsis within 10 km of 400 km (the ascent's requirement).
 
     python3 scripts/max_dry_mass.py [--gross-kg 350000] [--tolerance-kg 250]
 
@@ -44,7 +45,7 @@ def reaches_orbit(ssd, dry_kg, gross_kg, lox_share):
     with tempfile.TemporaryDirectory() as d:
         out = Path(d) / "r.csv"
         args = [str(ARCC), "run", str(ssd), "--out", str(out), "--output-interval", "10",
-                "--record", "vehicle_dynamics.periapsis_altitude_m,vehicle_dynamics.apoapsis_altitude_m,guidance.mission_complete",
+                "--record", "vehicle_dynamics.j2_periapsis_altitude_m,vehicle_dynamics.apoapsis_altitude_m,guidance.mission_complete",
                 "--stop-when", "guidance.mission_complete", "--stop-when", "vehicle_dynamics.altitude_m < -1",
                 "--stop-when", "vehicle_dynamics.propellant_exhausted"]
         for s in sets:
@@ -53,11 +54,11 @@ def reaches_orbit(ssd, dry_kg, gross_kg, lox_share):
         if p.returncode != 0 or not out.exists():
             return False, p.stderr.strip().splitlines()[-1:] or ["no results"]
         last = list(csv.DictReader(open(out)))[-1]
-    pe = float(last["vehicle_dynamics.periapsis_altitude_m"])
+    pe = float(last["vehicle_dynamics.j2_periapsis_altitude_m"])
     ap = float(last["vehicle_dynamics.apoapsis_altitude_m"])
     done = float(last["guidance.mission_complete"]) != 0.0
     ok = done and abs(pe - 100e3) <= 2e3 and abs(ap - 400e3) <= 10e3
-    return ok, [f"pe {pe / 1e3:.2f} km, ap {ap / 1e3:.2f} km, complete {done}"]
+    return ok, [f"J2 periapsis {pe / 1e3:.2f} km, apoapsis {ap / 1e3:.2f} km, complete {done}"]
 
 
 def main():

@@ -12,7 +12,10 @@ Standard library only.
 import csv
 import sys
 
-PE, AP = "vehicle_dynamics.periapsis_altitude_m", "vehicle_dynamics.apoapsis_altitude_m"
+# The lowest altitude under J2 is the periapsis the guidance targets (issue 11); the
+# osculating one is the fallback for summaries that lack it.
+PE_J2, PE, AP = ("vehicle_dynamics.j2_periapsis_altitude_m", "vehicle_dynamics.periapsis_altitude_m",
+                 "vehicle_dynamics.apoapsis_altitude_m")
 
 
 def main():
@@ -21,9 +24,10 @@ def main():
     rows = list(csv.DictReader(open(sys.argv[1], newline="")))
     if not rows or PE not in rows[0]:
         sys.exit(f"{sys.argv[1]}: no {PE} column (report it in the sweep)")
+    pe_col = PE_J2 if PE_J2 in rows[0] else PE
     pts, bad = [], []
     for r in rows:
-        pe, ap = float(r[PE]) / 1e3, float(r[AP]) / 1e3
+        pe, ap = float(r[pe_col]) / 1e3, float(r[AP]) / 1e3
         reason = r.get("stop_reason", "")
         inside = abs(pe - 100) <= 5 and abs(ap - 400) <= 15 and "mission_complete" in reason
         pts.append((pe, ap, inside))
@@ -53,7 +57,7 @@ def main():
             xv, yv = x0 + i * (x1 - x0) / 4, y0 + i * (y1 - y0) / 4
             s.append(f'<text x="{sx(xv):.1f}" y="{m + h + 18}" text-anchor="middle" font-size="11">{xv:.4g}</text>')
             s.append(f'<text x="{ox + m - 6}" y="{sy(yv) + 4:.1f}" text-anchor="end" font-size="11">{yv:.6g}</text>')
-        s.append(f'<text x="{ox + m + w / 2}" y="{m + h + 40}" text-anchor="middle" font-size="12">periapsis altitude (km)</text>')
+        s.append(f'<text x="{ox + m + w / 2}" y="{m + h + 40}" text-anchor="middle" font-size="12">{"lowest altitude under J2" if pe_col == PE_J2 else "periapsis altitude"} (km)</text>')
         s.append(f'<text x="{ox + 4}" y="{m + h / 2}" text-anchor="middle" font-size="12" '
                  f'transform="rotate(-90 {ox + 4} {m + h / 2})">apoapsis altitude (km)</text>')
         for pe, ap, inside in pts:

@@ -35,6 +35,9 @@ fn reaches_orbit(system: &str) {
             "vehicle_dynamics.periapsis_altitude_m".into(),
             "vehicle_dynamics.apoapsis_altitude_m".into(),
             "vehicle_dynamics.dynamic_pressure_pa".into(),
+            "guidance.throttle".into(),
+            "engine.min_throttle".into(),
+            "vehicle_dynamics.j2_periapsis_altitude_m".into(),
         ],
         ..Options::default()
     };
@@ -47,12 +50,15 @@ fn reaches_orbit(system: &str) {
         s.stop_reason
     );
     let last = t.rows.last().unwrap();
-    let (periapsis_m, apoapsis_m) = (last[1], last[2]);
-    // Tolerances of the ascent requirements (periapsis within 2 km, apoapsis within 10 km of
-    // the target); the measured runs (the examples' READMEs) are within 200 m of both.
+    let (apoapsis_m, j2_periapsis_m) = (last[2], last[6]);
+    // Issue 11: the target periapsis is the lowest altitude under J2 (the osculating one at
+    // insertion is about 7.7 km higher). Within 1 km of the target (the issue's bound on
+    // the lowest altitude over 10 orbits, tests/python/test_vehicle_dynamics_fmu.py); the
+    // apoapsis within issue 6's 10 km. The measured run (README.md) is within 0.1 km of both.
     assert!(
-        (periapsis_m - 100e3).abs() <= 2e3,
-        "periapsis {periapsis_m} m at t = {} s",
+        (j2_periapsis_m - 100e3).abs() <= 1e3,
+        "J2 periapsis {j2_periapsis_m} m (osculating {}) at t = {} s",
+        last[1],
         s.end_time_s
     );
     assert!(
@@ -63,4 +69,16 @@ fn reaches_orbit(system: &str) {
     // The guidance's max_dynamic_pressure_pa default (60 kPa) holds over the whole ascent.
     let max_q_pa = t.rows.iter().map(|r| r[3]).fold(0.0, f64::max);
     assert!(max_q_pa <= 60e3, "max dynamic pressure {max_q_pa} Pa");
+    // The throttle floor (issue 11): at no step of the flight, cutoffs included, does the
+    // guidance ask for a throttle the engine cannot run (inside (0, min_throttle)).
+    let inside = t
+        .rows
+        .iter()
+        .filter(|r| r[4] > 0.0 && r[4] < r[5])
+        .map(|r| (r[0], r[4]))
+        .collect::<Vec<_>>();
+    assert!(
+        inside.is_empty(),
+        "commands inside the floor (t, throttle): {inside:?}"
+    );
 }

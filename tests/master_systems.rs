@@ -42,12 +42,13 @@ fn val_takeoff_system_conserves_mass() {
     assert!(t.rows.last().unwrap()[2] > 0.0 && t.rows[0][2].abs() < 1e-6);
 }
 
-/// The four-FMU wirings of examples/master_ascent (ARCC: 46 links, the split propellant flows,
-/// the duct's equivalence ratio and the jet-interference inputs) and examples/rocket_ascent
-/// (41) load, pass every check and step.
+/// The four-FMU wirings of examples/master_ascent (ARCC: 49 links, with the split propellant
+/// flows, the duct's equivalence ratio, the nozzle's normal force and the jet-interference
+/// inputs) and examples/rocket_ascent (44) load, pass every check and step. Both have issue
+/// 11's engine.min_throttle -> guidance and the osculating and J2 periapsis -> guidance.
 #[test]
 fn regress_four_fmu_ascent_wiring_runs() {
-    for (system, links) in [("master_ascent", 46), ("rocket_ascent", 41)] {
+    for (system, links) in [("master_ascent", 49), ("rocket_ascent", 44)] {
         wiring_runs(system, links);
     }
 }

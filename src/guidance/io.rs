@@ -94,6 +94,14 @@ pub struct GuidanceInputs {
     /// the flight-path law counts with the lift.
     #[serde(default)]
     pub thrust_normal_n: f64,
+    /// The engine's lowest running throttle (0: no floor); no command falls inside
+    /// (0, min_throttle) ([`super::floor`]).
+    pub min_throttle: f64,
+    /// Osculating periapsis altitude above the equatorial radius (m).
+    pub periapsis_altitude_m: f64,
+    /// Lowest altitude above the equatorial radius over one J2 revolution (m), from
+    /// vehicle_dynamics; the periapsis target means this one ([`super::phases::Context`]).
+    pub j2_periapsis_altitude_m: f64,
 }
 
 impl GuidanceInputs {
@@ -119,6 +127,9 @@ impl GuidanceInputs {
             "thrust_axial_n" => &mut self.thrust_axial_n,
             "air_flow_kg_s" => &mut self.air_flow_kg_s,
             "thrust_normal_n" => &mut self.thrust_normal_n,
+            "min_throttle" => &mut self.min_throttle,
+            "periapsis_altitude_m" => &mut self.periapsis_altitude_m,
+            "j2_periapsis_altitude_m" => &mut self.j2_periapsis_altitude_m,
             "on_ground" => {
                 self.on_ground = value != 0.0;
                 return Ok(());
@@ -151,7 +162,16 @@ impl GuidanceInputs {
             ("thrust_axial_n", self.thrust_axial_n),
             ("air_flow_kg_s", self.air_flow_kg_s),
             ("thrust_normal_n", self.thrust_normal_n),
+            ("min_throttle", self.min_throttle),
+            ("periapsis_altitude_m", self.periapsis_altitude_m),
+            ("j2_periapsis_altitude_m", self.j2_periapsis_altitude_m),
         ];
+        if !(0.0..1.0).contains(&self.min_throttle) {
+            return Err(GuidanceError::Input {
+                name: "min_throttle",
+                value: self.min_throttle,
+            });
+        }
         match fields.iter().find(|(_, v)| !v.is_finite()) {
             Some(&(name, value)) => Err(GuidanceError::Input { name, value }),
             None => Ok(()),

@@ -9,6 +9,7 @@
 
 pub mod attitude;
 pub mod conic;
+pub mod floor;
 pub mod io;
 pub mod laws;
 pub mod params;
@@ -142,7 +143,7 @@ impl Guidance {
             1.0
         };
         self.outputs = GuidanceOutputs {
-            throttle: throttle * rockets,
+            throttle: floor::respect_floor(throttle * rockets, inp.min_throttle),
             mixture_ratio: self.params.design_mixture_ratio,
             elevon_rad: cmd.elevon_rad,
             control_moment_nm: cmd.control_moment_nm,

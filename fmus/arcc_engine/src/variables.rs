@@ -72,4 +72,5 @@ arcc::fmi2_variables! {
     // Dispersion factors (at the end, so earlier value references stay)
     thrust_scale: Real, Parameter, Fixed, "", start Some(1.0), min 0.5, max 2.0, "Factor on the thrust, forces and moment (dispersion studies; the flows follow thrust over Isp)";
     isp_scale: Real, Parameter, Fixed, "", start Some(1.0), min 0.5, max 2.0, "Factor on the specific impulse (dispersion studies: the propellant flows are divided by it)";
+    min_throttle: Real, Output, Discrete, "", start None, "Lowest running throttle, chamber_pressure_min_pa / chamber_pressure_max_pa: a throttle in (0, min_throttle) runs at min_throttle (docs/interfaces.md, throttle floor)", deps [];
 }

@@ -73,4 +73,7 @@ arcc::fmi2_variables! {
     lh2_flow_kg_s: Real, Input, Continuous, "kg/s", start Some(0.0), min 0.0, "LH2 flow leaving the vehicle (drawn from the LH2 tank)";
     lox_remaining_kg: Real, Output, Continuous, "kg", start None, "LOX left (0 with a common tank)", deps [];
     lh2_remaining_kg: Real, Output, Continuous, "kg", start None, "LH2 left (0 with a common tank)", deps [];
+    // Added at the end to keep the value references above (issue 11)
+    j2_periapsis_altitude_m: Real, Output, Continuous, "m", start None, "Lowest altitude above the equatorial radius over one revolution propagated with J2 (the periapsis a user means; osculating value when far from orbit or without J2)", deps [];
+    j2_apoapsis_altitude_m: Real, Output, Continuous, "m", start None, "Highest altitude above the equatorial radius over one revolution propagated with J2 (osculating value when far from orbit or without J2)", deps [];
 }
