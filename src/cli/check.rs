@@ -30,6 +30,12 @@ pub struct Args {
     /// the archives' model descriptions only.
     #[arg(long)]
     pub load: bool,
+    /// Also fail where the file relies on this master's leniency, so that other SSP masters
+    /// (libcosim, fmpy) would not run it the same: undeclared or mismatched connectors,
+    /// bindings on a system, with a prefix or a mapping, several parameter sets on one
+    /// component, parameter values in another unit than the variable's.
+    #[arg(long)]
+    pub strict: bool,
     /// Archive bounds.
     #[command(flatten)]
     pub limits: super::limits::LimitArgs,
@@ -51,6 +57,20 @@ fn body(a: Args, o: &mut String) -> anyhow::Result<()> {
         Load::DescriptionOnly
     };
     let w = Wiring::load_with(&a.system, &a.sets, load)?;
+    if a.strict {
+        let problems = crate::master::portable::problems(&a.system)?;
+        if !problems.is_empty() {
+            for p in &problems {
+                outln!(o, "not portable: {p}");
+            }
+            anyhow::bail!(
+                "{}: {} places rely on this master's leniency (--strict); \
+                 `arcc ssd-connectors --write` fixes the connectors",
+                a.system.display(),
+                problems.len()
+            );
+        }
+    }
     if a.load {
         for c in &w.components {
             drop(Instance::new(

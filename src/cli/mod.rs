@@ -16,6 +16,7 @@ mod limits;
 mod package;
 mod rocket;
 mod run;
+mod ssd_connectors;
 mod sweep;
 mod thermo_json;
 
@@ -54,6 +55,9 @@ pub enum Command {
     /// Validate a system's connections, types and units from the model descriptions; no FMU
     /// code runs unless --load is given.
     Check(check::Args),
+    /// Compare (or with --write rewrite) each component's ssd:Connectors with its FMU's
+    /// outputs and connected inputs, so that other SSP masters can run the file.
+    SsdConnectors(ssd_connectors::Args),
     /// Run a system many times over a parameter grid or a Monte Carlo sample, in parallel.
     Sweep(sweep::Args),
 }
@@ -80,5 +84,6 @@ fn dispatch(cli: Cli) -> anyhow::Result<()> {
         Command::Inspect(a) => inspect::run(a),
         Command::Check(a) => check::run(a),
         Command::Sweep(a) => sweep::run(a),
+        Command::SsdConnectors(a) => ssd_connectors::run(a),
     }
 }

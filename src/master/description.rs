@@ -57,6 +57,8 @@ pub struct ScalarVariable {
     pub start: Option<String>,
     /// The unit (from the variable or its declared type).
     pub unit: Option<String>,
+    /// The `declaredType` attribute (an Enumeration's type name), if given.
+    pub declared_type: Option<String>,
     /// The description.
     pub description: String,
 }
@@ -273,6 +275,7 @@ pub fn parse(text: &str, path: &Path) -> Result<ModelDescription> {
             initial: v.initial,
             start: attrs.start,
             unit,
+            declared_type: attrs.declared_type.clone(),
             description: v.description.unwrap_or_default(),
         });
     }

@@ -85,6 +85,9 @@ pub struct Parameter {
     pub unit: Option<String>,
     /// The file that set it.
     pub origin: PathBuf,
+    /// How the binding relies on this master's reading of SSP beyond what other masters
+    /// apply (a binding on a system, a `prefix`, a parameter mapping), if it does.
+    pub leniency: Option<&'static str>,
 }
 
 /// Master settings from the annotation (command-line options override them).

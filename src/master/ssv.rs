@@ -109,6 +109,15 @@ pub(crate) fn bindings(
                 value,
                 unit: v.attr("unit").map(str::to_string).filter(|u| !u.is_empty()),
                 origin: origin.clone(),
+                leniency: if component.is_none() {
+                    Some("bound on a system (libcosim applies component-level bindings only)")
+                } else if entry.is_some() || !mapping.is_empty() {
+                    Some("renamed by a parameter mapping (libcosim ignores mappings)")
+                } else if !prefix.is_empty() {
+                    Some("bound with a prefix (libcosim ignores prefix)")
+                } else {
+                    None
+                },
             });
         }
     }

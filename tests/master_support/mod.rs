@@ -43,20 +43,13 @@ pub fn fmu_dir() -> &'static Path {
     })
 }
 
-/// The project's four product FMUs, built and packaged into `target/fmu/` once per test binary.
+/// The project's product FMUs (every crate under `fmus/`), built and packaged into
+/// `target/fmu/` once per test binary.
 pub fn product_fmus() {
     static DONE: OnceLock<()> = OnceLock::new();
     DONE.get_or_init(|| {
         let root = root();
-        let ids: Vec<String> = [
-            "vehicle_dynamics",
-            "aerodynamics",
-            "guidance",
-            "rocket_engine",
-        ]
-        .iter()
-        .map(|s| s.to_string())
-        .collect();
+        let ids = arcc::packaging::fmu_ids(&root).expect("listing the product FMUs");
         arcc::packaging::cargo_build_release(&root, &ids).expect("building the product FMUs");
         for id in &ids {
             arcc::packaging::package(&root, id).expect("packaging a product FMU");
