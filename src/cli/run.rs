@@ -18,7 +18,8 @@ pub struct Args {
     /// Macro step (s); the initial step with --variable-step.
     #[arg(long, allow_negative_numbers = true)]
     pub step: Option<f64>,
-    /// Coupling algorithm: gauss-seidel or jacobi.
+    /// Coupling algorithm: gauss-seidel, jacobi (with propagation at each point) or
+    /// plain-jacobi (libcosim's).
     #[arg(long)]
     pub algorithm: Option<String>,
     /// Jacobi only: step the FMUs on parallel threads (pays off for heavy FMUs only).

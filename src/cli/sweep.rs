@@ -48,7 +48,7 @@ pub struct RunOptions {
     /// Macro step (s).
     #[arg(long)]
     pub step: Option<f64>,
-    /// gauss-seidel or jacobi.
+    /// gauss-seidel, jacobi or plain-jacobi.
     #[arg(long)]
     pub algorithm: Option<String>,
     /// Stop conditions, as for `arcc run`.

@@ -5,7 +5,7 @@
 
 use super::error::{MasterError, Result};
 use super::results::{RowSink, Summary};
-use super::simulation::{Algorithm, Attempt, Options, Simulation};
+use super::simulation::{Attempt, Options, Simulation};
 use super::system::Wiring;
 use std::time::Instant;
 
@@ -118,7 +118,7 @@ fn run_inner(
         }
     }
     let mut sim = Simulation::new(w, opts)?;
-    if (opts.parallel || opts.parallel_auto) && sim.algorithm != Algorithm::Jacobi {
+    if (opts.parallel || opts.parallel_auto) && !sim.algorithm.is_jacobi() {
         return Err(MasterError::Setting(
             "parallel stepping (--parallel, --parallel-auto) applies to the Jacobi algorithm only"
                 .into(),

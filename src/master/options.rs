@@ -8,8 +8,21 @@ use super::loops::LoopSettings;
 pub enum Algorithm {
     /// Components step one after the other, each with the newest outputs of those before it.
     GaussSeidel,
-    /// Every component steps from the same communication point.
+    /// Every component steps from the same communication point; then the feedthrough
+    /// outputs are brought up to date at the new point (propagation), so each FMU's inputs
+    /// are consistent with the outputs they depend on.
     Jacobi,
+    /// Plain Jacobi, as libcosim steps: every component steps from the same communication
+    /// point with the outputs read at the end of the previous step, and nothing is
+    /// re-evaluated in between (a feedthrough output lags its inputs by one step).
+    PlainJacobi,
+}
+
+impl Algorithm {
+    /// Whether the components step from the same point (and may step on threads).
+    pub fn is_jacobi(self) -> bool {
+        matches!(self, Self::Jacobi | Self::PlainJacobi)
+    }
 }
 
 impl std::str::FromStr for Algorithm {
@@ -18,8 +31,9 @@ impl std::str::FromStr for Algorithm {
         match s.to_ascii_lowercase().replace('_', "-").as_str() {
             "gauss-seidel" | "gs" => Ok(Self::GaussSeidel),
             "jacobi" => Ok(Self::Jacobi),
+            "plain-jacobi" | "jacobi-plain" => Ok(Self::PlainJacobi),
             _ => Err(MasterError::Setting(format!(
-                "unknown algorithm `{s}` (gauss-seidel or jacobi)"
+                "unknown algorithm `{s}` (gauss-seidel, jacobi or plain-jacobi)"
             ))),
         }
     }

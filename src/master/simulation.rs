@@ -111,7 +111,7 @@ impl<'w> Simulation<'w> {
             plan: std::sync::Arc::new(graph::plan(w)),
             algorithm,
             parallel: opts.parallel,
-            auto_threads: (opts.parallel_auto && algorithm == Algorithm::Jacobi)
+            auto_threads: (opts.parallel_auto && algorithm.is_jacobi())
                 .then(AutoThreads::default),
             loops: opts.loops,
             states: vec![std::ptr::null_mut(); n],
@@ -270,7 +270,7 @@ impl<'w> Simulation<'w> {
                     }
                 }
             }
-            Algorithm::Jacobi => {
+            Algorithm::Jacobi | Algorithm::PlainJacobi => {
                 for c in 0..n {
                     self.timed(c, |p, i| p.set_inputs(c, i))?;
                 }
@@ -318,7 +318,9 @@ impl<'w> Simulation<'w> {
                 }
             }
         }
-        self.propagate_blocks(t_s + h_s, self.algorithm == Algorithm::GaussSeidel)?;
+        if self.algorithm != Algorithm::PlainJacobi {
+            self.propagate_blocks(t_s + h_s, self.algorithm == Algorithm::GaussSeidel)?;
+        }
         Ok(Attempt::Done)
     }
 
