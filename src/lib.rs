@@ -7,9 +7,15 @@
 //! The physics modules know nothing of FMI; [`fmi2`] is the export layer that the thin crates
 //! under `fmus/` use to become FMI 2.0 co-simulation FMUs.
 #![deny(missing_docs)]
+//!
+//! The co-simulation master, the command line and the tools that write files ([`master`],
+//! [`cli`], [`outfile`], [`packaging`], [`plot`]) use Unix file APIs (modes, owners, FIFOs)
+//! and are built on Unix only; the physics and the export layer build for Windows too, which
+//! is what the FMUs' `binaries/win64/` DLLs need.
 
 pub mod aero;
 pub mod atmosphere;
+#[cfg(unix)]
 pub mod cli;
 pub mod constants;
 pub mod dynamics;
@@ -17,10 +23,14 @@ pub mod engine;
 pub mod fmi2;
 pub mod gasdynamics;
 pub mod guidance;
+#[cfg(unix)]
 pub mod master;
 pub mod numerics;
+#[cfg(unix)]
 pub mod outfile;
+#[cfg(unix)]
 pub mod packaging;
+#[cfg(unix)]
 pub mod plot;
 pub mod thermo;
 pub mod units;

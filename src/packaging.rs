@@ -25,19 +25,46 @@ pub fn fmu_ids(root: &Path) -> anyhow::Result<Vec<String>> {
     Ok(ids)
 }
 
+/// The Rust target of the Windows DLLs (`binaries/win64/`): mingw-w64, so that it
+/// cross-compiles from Linux with Debian's `gcc-mingw-w64-x86-64`.
+pub const WIN64_TARGET: &str = "x86_64-pc-windows-gnu";
+
 /// `cargo build --release -p <id>...` in `root`.
 pub fn cargo_build_release(root: &Path, ids: &[String]) -> anyhow::Result<()> {
+    cargo_build(root, ids, None)
+}
+
+/// `cargo build --release [--target <target>] -p <id>...` in `root`.
+pub fn cargo_build(root: &Path, ids: &[String], target: Option<&str>) -> anyhow::Result<()> {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     let mut cmd = std::process::Command::new(cargo);
     cmd.current_dir(root).args(["build", "--release"]);
+    if let Some(t) = target {
+        cmd.args(["--target", t]);
+    }
     for id in ids {
         cmd.args(["-p", id]);
     }
     let status = cmd.status().context("running cargo build")?;
     if !status.success() {
-        bail!("cargo build --release failed ({status})");
+        let hint = match target {
+            Some(t) => format!(
+                " for {t} (it needs `rustup target add {t}` and a mingw-w64 C compiler, \
+                 Debian's gcc-mingw-w64-x86-64)"
+            ),
+            None => String::new(),
+        };
+        bail!("cargo build --release failed ({status}){hint}");
     }
     Ok(())
+}
+
+/// The Windows DLL of FMU `id` as `cargo build --target` [`WIN64_TARGET`] writes it.
+pub fn win64_dll(root: &Path, id: &str) -> PathBuf {
+    target_dir(root)
+        .join(WIN64_TARGET)
+        .join("release")
+        .join(format!("{id}.dll"))
 }
 
 /// The cargo target directory (`CARGO_TARGET_DIR` or `root/target`).
@@ -90,8 +117,14 @@ fn check_description(
     }
 }
 
-/// Zips the FMU `id` and returns its path.
+/// Zips the FMU `id` (Linux binary only) and returns its path.
 pub fn package(root: &Path, id: &str) -> anyhow::Result<PathBuf> {
+    package_with(root, id, false)
+}
+
+/// Zips the FMU `id`, with `binaries/win64/<id>.dll` beside the Linux library when `win64`
+/// (built before with [`cargo_build`] for [`WIN64_TARGET`]), and returns its path.
+pub fn package_with(root: &Path, id: &str, win64: bool) -> anyhow::Result<PathBuf> {
     let xml = root.join("modeldescriptions").join(format!("{id}.xml"));
     let lib = target_dir(root).join("release").join(format!("lib{id}.so"));
     let xml_text =
@@ -112,11 +145,21 @@ pub fn package(root: &Path, id: &str) -> anyhow::Result<PathBuf> {
     let out_dir = target_dir(root).join("fmu");
     fs::create_dir_all(&out_dir)?;
     let out = out_dir.join(format!("{id}.fmu"));
-    write_fmu(
+    let mut binaries = vec![(format!("binaries/linux64/{id}.so"), lib_bytes)];
+    if win64 {
+        let dll = win64_dll(root, id);
+        let bytes = fs::read(&dll).with_context(|| {
+            format!(
+                "reading {} (build it with cargo build --release --target {WIN64_TARGET} -p {id})",
+                dll.display()
+            )
+        })?;
+        binaries.push((format!("binaries/win64/{id}.dll"), bytes));
+    }
+    write_archive(
         &out,
-        id,
         xml_text.as_bytes(),
-        &lib_bytes,
+        &binaries,
         Some(doc_text.as_bytes()),
     )?;
     Ok(out)
@@ -133,16 +176,32 @@ pub fn write_fmu(
     lib: &[u8],
     doc: Option<&[u8]>,
 ) -> anyhow::Result<()> {
+    write_archive(
+        out,
+        xml,
+        &[(format!("binaries/linux64/{id}.so"), lib.to_vec())],
+        doc,
+    )
+}
+
+/// Writes an FMU archive: `modelDescription.xml`, each `(path in the archive, bytes)` of
+/// `binaries`, and, when given, `documentation/index.html`.
+fn write_archive(
+    out: &Path,
+    xml: &[u8],
+    binaries: &[(String, Vec<u8>)],
+    doc: Option<&[u8]>,
+) -> anyhow::Result<()> {
     let tmp = crate::outfile::OutFile::create(out)
         .with_context(|| format!("writing {}", out.display()))?;
     let mut zip = zip::ZipWriter::new(tmp);
     let opts = zip::write::SimpleFileOptions::default()
         .compression_method(zip::CompressionMethod::Deflated)
         .unix_permissions(0o644);
-    let mut entries = vec![
-        ("modelDescription.xml".to_string(), xml),
-        (format!("binaries/linux64/{id}.so"), lib),
-    ];
+    let mut entries = vec![("modelDescription.xml".to_string(), xml)];
+    for (name, bytes) in binaries {
+        entries.push((name.clone(), bytes.as_slice()));
+    }
     if let Some(d) = doc {
         entries.push(("documentation/index.html".to_string(), d));
     }

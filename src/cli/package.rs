@@ -14,6 +14,10 @@ pub struct Args {
     /// Skip `cargo build --release` and package the libraries already built.
     #[arg(long)]
     pub no_build: bool,
+    /// Also cross-compile each FMU for Windows (x86_64-pc-windows-gnu, mingw-w64) and add
+    /// `binaries/win64/<id>.dll` beside `binaries/linux64/<id>.so`.
+    #[arg(long)]
+    pub win64: bool,
 }
 
 /// Runs `arcc package`.
@@ -25,9 +29,12 @@ pub fn run(a: Args) -> anyhow::Result<()> {
     };
     if !a.no_build {
         packaging::cargo_build_release(&a.root, &ids)?;
+        if a.win64 {
+            packaging::cargo_build(&a.root, &ids, Some(packaging::WIN64_TARGET))?;
+        }
     }
     for id in &ids {
-        let path = packaging::package(&a.root, id)?;
+        let path = packaging::package_with(&a.root, id, a.win64)?;
         println!("wrote {}", path.display());
     }
     Ok(())

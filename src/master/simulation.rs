@@ -111,8 +111,7 @@ impl<'w> Simulation<'w> {
             plan: std::sync::Arc::new(graph::plan(w)),
             algorithm,
             parallel: opts.parallel,
-            auto_threads: (opts.parallel_auto && algorithm.is_jacobi())
-                .then(AutoThreads::default),
+            auto_threads: (opts.parallel_auto && algorithm.is_jacobi()).then(AutoThreads::default),
             loops: opts.loops,
             states: vec![std::ptr::null_mut(); n],
             saved: ports.values.clone(),
