@@ -144,11 +144,12 @@ fn regress_discard_is_retried_with_smaller_steps() {
     assert_eq!(last[col(&t, "f.steps")], 40.0);
 }
 
-/// An FMU that ends the simulation inside a step (fmi2Discard, then fmi2Terminated with
-/// fmi2LastSuccessfulTime 0.35 s) stops the run at the start of that step, with a reason that
-/// names the FMU and the time it reached, and no error.
+/// A lone FMU that ends the simulation inside a step (fmi2Discard, then fmi2Terminated with
+/// fmi2LastSuccessfulTime 0.35 s) stops the run there, with a reason that names the FMU and
+/// the time it reached, no retry and no error; its last row is at 0.35 s, as fmpy writes it
+/// (Reference FMU Stair: the results go to 9.0 s).
 #[test]
-fn discard_with_terminated_ends_the_run_at_the_last_common_point() {
+fn discard_with_terminated_keeps_a_lone_fmus_last_point() {
     let (_, ssd) = faulty("terminated", "terminate_time_s", 0.35);
     let (s, t) = run_table(&ssd, &Options::default());
     assert!(
@@ -162,14 +163,55 @@ fn discard_with_terminated_ends_the_run_at_the_last_common_point() {
         "{}",
         s.stop_reason
     );
-    assert!((s.end_time_s - 0.3).abs() < 1e-12, "{}", s.end_time_s);
+    // The FMU reports its own stop time; 1e-12 covers the rounding of 0.3 + 0.05.
+    assert!((s.end_time_s - 0.35).abs() < 1e-12, "{}", s.end_time_s);
     assert_eq!(
         s.rejections, 1,
         "no retry once the FMU says it has terminated"
     );
     let last = t.rows.last().unwrap();
-    assert!((last[0] - 0.3).abs() < 1e-12);
-    assert!((last[col(&t, "f.x")] - 0.3).abs() < 1e-12);
+    assert!((last[0] - 0.35).abs() < 1e-12);
+    // x integrates u = 1 up to where the FMU stopped.
+    assert!((last[col(&t, "f.x")] - 0.35).abs() < 1e-12, "{last:?}");
+    assert!((t.rows[t.rows.len() - 2][0] - 0.3).abs() < 1e-12);
+}
+
+/// In a system, the terminating FMU's point is kept only when every FMU reached it: with
+/// Jacobi (all step) and the FMU stopping at the step's end (0.4 s) the last row is 0.4 s;
+/// when it stops inside the step (0.35 s) the results end at the step's start (0.3 s), the
+/// last point where every FMU agrees.
+#[test]
+fn discard_with_terminated_in_a_system_keeps_only_a_common_point() {
+    for (stop_at, last_row) in [(0.4, 0.4), (0.35, 0.3)] {
+        let d = scratch(&format!("terminated-system-{stop_at}"));
+        let ssd = write_ssd(
+            &d,
+            &[
+                Comp("f", fmu("mt_faulty"), &[("terminate_time_s", stop_at)]),
+                Comp("i", fmu("mt_integrator"), &[]),
+            ],
+            &[("f.x", "i.u")],
+            1.0,
+            0.1,
+        );
+        let opts = Options {
+            algorithm: Some(Algorithm::Jacobi),
+            ..Options::default()
+        };
+        let (s, t) = run_table(&ssd, &opts);
+        assert!(
+            s.stop_reason.contains("fmi2Terminated"),
+            "{}",
+            s.stop_reason
+        );
+        // Grid times: 1e-12 covers n h rounding.
+        assert!(
+            (t.rows.last().unwrap()[0] - last_row).abs() < 1e-12,
+            "terminate at {stop_at}: last row {:?}",
+            t.rows.last()
+        );
+        assert!((s.end_time_s - last_row).abs() < 1e-12, "{}", s.end_time_s);
+    }
 }
 
 /// A Discard that cannot be retried (rollback off) is an error that says how far the FMU got.

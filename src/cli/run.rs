@@ -28,6 +28,11 @@ pub struct Args {
     /// Jacobi only: time the first steps with and without threads and keep the faster.
     #[arg(long)]
     pub parallel_auto: bool,
+    /// The relative tolerance passed to each FMU's fmi2SetupExperiment (for FMUs with an
+    /// internal solver); default: the system annotation's, then each FMU's DefaultExperiment
+    /// tolerance.
+    #[arg(long, value_name = "TOL", allow_negative_numbers = true)]
+    pub tolerance: Option<f64>,
     /// Error-controlled variable macro steps with this relative tolerance.
     #[arg(long, value_name = "TOL", allow_negative_numbers = true)]
     pub variable_step: Option<f64>,
@@ -43,8 +48,9 @@ pub struct Args {
     /// Set a parameter or input start: component.variable=value (repeatable).
     #[arg(long = "set", value_name = "COMP.VAR=VALUE")]
     pub sets: Vec<String>,
-    /// Variables to record, comma separated (default: every output).
-    #[arg(long, value_delimiter = ',')]
+    /// Variables to record, comma separated (default: every output); commas inside brackets
+    /// or double quotes belong to the name (`a.A[1,1]`).
+    #[arg(long)]
     pub record: Vec<String>,
     /// Stop when a Boolean becomes true (`comp.var`) or a threshold is crossed (`comp.var < 0`).
     #[arg(long = "stop-when")]
@@ -95,10 +101,15 @@ impl Args {
             parallel: self.parallel,
             parallel_auto: self.parallel_auto,
             tolerance: self.variable_step,
+            fmu_tolerance: self.tolerance,
             step_doubling: self.step_doubling,
             min_step_s: self.min_step,
             max_step_s: self.max_step,
-            record: self.record.clone(),
+            record: self
+                .record
+                .iter()
+                .flat_map(|r| crate::master::csv::split_names(r))
+                .collect(),
             stop_when: self.stop_when.clone(),
             rollback: !self.no_rollback,
             coupling_iterations: self.iterate,

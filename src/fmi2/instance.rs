@@ -342,7 +342,13 @@ impl<M: Model> Instance<M> {
                 self.outputs_dirty = true;
                 Ok(())
             }
-            Err(e) => Err(self.step_failed(e, t, h)),
+            Err(e) => {
+                // The core may have advanced part of the step (an FMU that ends the
+                // simulation stops at its fmi2LastSuccessfulTime): outputs read now are
+                // computed from its state as it is.
+                self.outputs_dirty = true;
+                Err(self.step_failed(e, t, h))
+            }
         }
     }
 

@@ -107,6 +107,10 @@ fn run_inner(
         _ => Ok(()),
     };
     positive("the variable-step tolerance", tolerance)?;
+    positive(
+        "the FMU tolerance (--tolerance)",
+        opts.fmu_tolerance.or(w.ssp.settings.tolerance),
+    )?;
     positive("the smallest step (s)", opts.min_step_s)?;
     positive("the largest step (s)", opts.max_step_s)?;
     positive("the coupling tolerance", Some(opts.coupling_tolerance))?;
@@ -172,21 +176,67 @@ fn run_inner(
     Ok(s)
 }
 
-/// Handles a Discard from component `c` (FMI 2.0.4, section 4.2.3): Ok(Some(reason)) when
-/// the FMU ended the simulation (fmi2Terminated), Ok(None) after restoring for a retry, and
-/// an error naming the FMU and how far it got (fmi2LastSuccessfulTime) when the step cannot
-/// be retried.
-fn on_discard(sim: &mut Simulation<'_>, c: usize, t_s: f64) -> Result<Option<String>> {
+/// A step in which a component returned fmi2Discard.
+struct Discarded {
+    comp: usize,
+    from_s: f64,
+    to_s: f64,
+    /// Every other component completed the step.
+    others_done: bool,
+}
+
+/// When an FMU that ended the simulation (fmi2Terminated) inside a step gives one more row:
+/// the time of that row, if any. A lone FMU's row is at its fmi2LastSuccessfulTime (as fmpy
+/// writes it); in a system, only when that FMU reached the step's end and every other FMU
+/// completed the step, so that all agree on the point.
+fn terminated_row_time(sim: &Simulation<'_>, d: &Discarded, reached: Option<f64>) -> Option<f64> {
+    let reached = reached.filter(|&t| t > d.from_s && t <= d.to_s * (1.0 + 1e-12))?;
+    if sim.inst.len() == 1 {
+        return Some(reached);
+    }
+    // 1e-12 relative: the FMU reports the end of a step it completed up to rounding.
+    let at_end = (reached - d.to_s).abs() <= 1e-12 * d.to_s.abs().max(1.0);
+    (at_end && d.others_done).then_some(d.to_s)
+}
+
+/// Handles a Discard (FMI 2.0.4, section 4.2.3): Ok(Some((end time, reason))) when the FMU
+/// ended the simulation (fmi2Terminated), with the row at its last successful point written
+/// when every FMU reached it (see [`terminated_row_time`]); Ok(None) after restoring for a
+/// retry; and an error naming the FMU and how far it got (fmi2LastSuccessfulTime) when the
+/// step cannot be retried.
+fn on_discard(
+    sim: &mut Simulation<'_>,
+    sink: &mut dyn RowSink,
+    d: Discarded,
+) -> Result<Option<(f64, String)>> {
+    let (c, t_s) = (d.comp, d.from_s);
     sim.summary.rejections += 1;
-    let reached = sim.inst[c]
-        .last_successful_time()
+    let last = sim.inst[c].last_successful_time();
+    let reached = last
         .map(|t| format!(" (it reached t = {t} s, its fmi2LastSuccessfulTime)"))
         .unwrap_or_default();
     if sim.inst[c].terminated() {
-        return Ok(Some(format!(
-            "{} ended the simulation (fmi2Terminated) in the step from t = {t_s} s{reached}; \
-             the results end at that step's start, the last point where every FMU agrees",
-            sim.inst[c].name
+        let name = sim.inst[c].name.clone();
+        if let Some(t_end) = terminated_row_time(sim, &d, last) {
+            for k in 0..sim.inst.len() {
+                sim.ports.get_outputs(k, &mut sim.inst[k])?;
+            }
+            sim.finite.check(sim.w, &sim.ports.values, t_end)?;
+            sink.row(t_end, sim.fill_row())?;
+            return Ok(Some((
+                t_end,
+                format!(
+                    "{name} ended the simulation (fmi2Terminated) in the step from t = {t_s} s{reached}; \
+                     the results end there, a point every FMU reached"
+                ),
+            )));
+        }
+        return Ok(Some((
+            t_s,
+            format!(
+                "{name} ended the simulation (fmi2Terminated) in the step from t = {t_s} s{reached}; \
+                 the results end at that step's start, the last point where every FMU agrees"
+            ),
         )));
     }
     if !sim
@@ -275,9 +325,15 @@ fn fixed(
                         break;
                     }
                 }
-                Attempt::Discarded(c) => {
-                    if let Some(r) = on_discard(sim, c, ts)? {
-                        return Ok((ts, r));
+                Attempt::Discarded(c, others_done) => {
+                    let step = Discarded {
+                        comp: c,
+                        from_s: ts,
+                        to_s: te,
+                        others_done,
+                    };
+                    if let Some(end) = on_discard(sim, sink, step)? {
+                        return Ok(end);
                     }
                     level += 1;
                     j *= 2;
@@ -307,8 +363,8 @@ fn iterate(sim: &mut Simulation<'_>, opts: &Options, ts: f64, h: f64) -> Result<
     for _ in 0..opts.coupling_iterations {
         sim.restore_fmus()?;
         sim.summary.loop_evaluations += 1;
-        if let Attempt::Discarded(c) = sim.attempt(ts, h)? {
-            return Ok(Attempt::Discarded(c));
+        if let Attempt::Discarded(c, done) = sim.attempt(ts, h)? {
+            return Ok(Attempt::Discarded(c, done));
         }
         sim.link_targets(&mut now);
         change = prev
@@ -382,9 +438,15 @@ fn variable(
             }
         }
         match outcome {
-            Attempt::Discarded(c) => {
-                if let Some(r) = on_discard(sim, c, t)? {
-                    return Ok((t, r));
+            Attempt::Discarded(c, others_done) => {
+                let step = Discarded {
+                    comp: c,
+                    from_s: t,
+                    to_s: t + h_try,
+                    others_done,
+                };
+                if let Some(end) = on_discard(sim, sink, step)? {
+                    return Ok(end);
                 }
                 h = h_try / 2.0;
                 if h < h_min {

@@ -165,12 +165,48 @@ impl Drop for Csv {
     }
 }
 
+/// A field as RFC 4180 writes it: in double quotes, with its quotes doubled, when it holds a
+/// comma, a quote or a line break (`A[1,1]` becomes `"A[1,1]"`); otherwise as it is.
+pub fn quoted(field: &str) -> std::borrow::Cow<'_, str> {
+    if field.contains([',', '"', '\n', '\r']) {
+        format!("\"{}\"", field.replace('"', "\"\"")).into()
+    } else {
+        field.into()
+    }
+}
+
+/// Splits a comma-separated list of variable names, keeping the commas inside brackets
+/// (`a.A[1,1],a.y` is two names) and inside double quotes (`"a.x,y"`, quotes removed).
+pub fn split_names(list: &str) -> Vec<String> {
+    let (mut out, mut cur, mut depth, mut quoted) = (Vec::new(), String::new(), 0i32, false);
+    for ch in list.chars() {
+        match ch {
+            '"' => quoted = !quoted,
+            '[' if !quoted => {
+                depth += 1;
+                cur.push(ch);
+            }
+            ']' if !quoted => {
+                depth -= 1;
+                cur.push(ch);
+            }
+            ',' if !quoted && depth <= 0 => out.push(std::mem::take(&mut cur)),
+            _ => cur.push(ch),
+        }
+    }
+    out.push(cur);
+    out.into_iter()
+        .map(|s| s.trim().to_string())
+        .filter(|s| !s.is_empty())
+        .collect()
+}
+
 impl RowSink for Csv {
     fn columns(&mut self, names: &[String]) -> Result<()> {
         self.pending.extend_from_slice(b"time");
         for n in names {
             self.pending.push(b',');
-            self.pending.extend_from_slice(n.as_bytes());
+            self.pending.extend_from_slice(quoted(n).as_bytes());
         }
         self.pending.push(b'\n');
         self.flush_pending()
@@ -198,5 +234,19 @@ impl RowSink for Csv {
 
     fn finish(&mut self) -> Result<()> {
         self.flush_pending()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn names_with_commas_or_quotes_are_quoted_and_split_back() {
+        assert_eq!(quoted("a.y"), "a.y");
+        assert_eq!(quoted("a.A[1,1]"), "\"a.A[1,1]\"");
+        assert_eq!(quoted("say \"hi\""), "\"say \"\"hi\"\"\"");
+        assert_eq!(split_names("a.A[1,1],a.y"), ["a.A[1,1]", "a.y"]);
+        assert_eq!(split_names("\"a.x,y\", b.z"), ["a.x,y", "b.z"]);
     }
 }

@@ -57,6 +57,10 @@ pub struct Options {
     pub parallel_auto: bool,
     /// Error-controlled variable steps with this tolerance.
     pub tolerance: Option<f64>,
+    /// The relative tolerance passed to every FMU's `fmi2SetupExperiment` (for FMUs with an
+    /// internal solver). `None`: the system annotation's `tolerance`, then each FMU's own
+    /// `DefaultExperiment tolerance`, as fmpy does; an FMU that declares none gets none.
+    pub fmu_tolerance: Option<f64>,
     /// Variable steps: estimate the error by step doubling (one step against two half
     /// steps) instead of the change of the connected inputs.
     pub step_doubling: bool,
@@ -97,6 +101,7 @@ impl Default for Options {
             parallel: false,
             parallel_auto: false,
             tolerance: None,
+            fmu_tolerance: None,
             step_doubling: false,
             min_step_s: None,
             max_step_s: None,

@@ -20,8 +20,9 @@ use std::time::{Duration, Instant};
 pub(crate) enum Attempt {
     /// Every FMU completed the step.
     Done,
-    /// This component returned fmi2Discard.
-    Discarded(usize),
+    /// This component returned fmi2Discard; the flag says whether every other component
+    /// completed the step.
+    Discarded(usize, bool),
 }
 
 /// How many timed Jacobi steps each way `Options::parallel_auto` takes before it decides.
@@ -61,6 +62,8 @@ pub struct Simulation<'w> {
     pub(crate) summary: Summary,
     pub(crate) row: Vec<f64>,
     initialized: bool,
+    /// The tolerance for `fmi2SetupExperiment` that applies to every FMU, if one was given.
+    fmu_tolerance: Option<f64>,
     pub(crate) finite: super::finite::FiniteCheck,
 }
 
@@ -132,6 +135,7 @@ impl<'w> Simulation<'w> {
             fmu_time: opts.profile.then(|| vec![Duration::ZERO; n]),
             summary: Summary::default(),
             initialized: false,
+            fmu_tolerance: opts.fmu_tolerance.or(w.ssp.settings.tolerance),
         })
     }
 
@@ -169,7 +173,10 @@ impl<'w> Simulation<'w> {
     pub fn initialize(&mut self, t0_s: f64, stop_s: Option<f64>) -> Result<()> {
         for i in &mut self.inst {
             i.time_s = t0_s;
-            i.setup_experiment(None, t0_s, stop_s)?;
+            let tolerance = self
+                .fmu_tolerance
+                .or(i.fmu.description.default_experiment.tolerance);
+            i.setup_experiment(tolerance, t0_s, stop_s)?;
         }
         for (r, v) in &self.w.parameters {
             Self::apply(&mut self.inst[r.comp], self.w, *r, v)?;
@@ -265,7 +272,7 @@ impl<'w> Simulation<'w> {
                         Ok(o)
                     })?;
                     if out == Outcome::Discard {
-                        return Ok(Attempt::Discarded(c));
+                        return Ok(Attempt::Discarded(c, k + 1 == n));
                     }
                 }
             }
@@ -274,6 +281,7 @@ impl<'w> Simulation<'w> {
                     self.timed(c, |p, i| p.set_inputs(c, i))?;
                 }
                 let mut discarded = None;
+                let mut discards = 0usize;
                 // parallel_auto: alternate the two ways until both have their samples.
                 let timing = self.auto_threads.as_ref().map(|a| {
                     self.parallel = a.parallel_ns.len() < a.sequential_ns.len();
@@ -286,8 +294,9 @@ impl<'w> Simulation<'w> {
                         .map(|i| i.do_step(t_s, h_s))
                         .collect();
                     for (c, o) in outcomes.into_iter().enumerate() {
-                        if o? == Outcome::Discard && discarded.is_none() {
-                            discarded = Some(c);
+                        if o? == Outcome::Discard {
+                            discards += 1;
+                            discarded.get_or_insert(c);
                         }
                     }
                 } else {
@@ -295,7 +304,10 @@ impl<'w> Simulation<'w> {
                     let mut first_error = None;
                     for c in 0..n {
                         match self.timed(c, |_, i| i.do_step(t_s, h_s)) {
-                            Ok(Outcome::Discard) if discarded.is_none() => discarded = Some(c),
+                            Ok(Outcome::Discard) => {
+                                discards += 1;
+                                discarded.get_or_insert(c);
+                            }
                             Ok(_) => {}
                             Err(e) => {
                                 first_error.get_or_insert(e);
@@ -310,7 +322,7 @@ impl<'w> Simulation<'w> {
                     self.record_auto_threads(1e9 * t0.elapsed().as_secs_f64());
                 }
                 if let Some(c) = discarded {
-                    return Ok(Attempt::Discarded(c));
+                    return Ok(Attempt::Discarded(c, discards == 1));
                 }
                 for c in 0..n {
                     self.timed(c, |p, i| p.get_outputs(c, i))?;

@@ -99,6 +99,8 @@ pub struct MasterSettings {
     pub algorithm: Option<String>,
     /// Error tolerance for variable steps.
     pub variable_step_tolerance: Option<f64>,
+    /// The relative tolerance passed to the FMUs' `fmi2SetupExperiment`.
+    pub tolerance: Option<f64>,
 }
 
 /// A system read from an SSP file.
@@ -317,6 +319,7 @@ pub fn read(path: &Path) -> Result<System> {
                 step_size_s: num(&shown, m, "stepSize")?,
                 algorithm: m.attr("algorithm").map(str::to_string),
                 variable_step_tolerance: num(&shown, m, "variableStepTolerance")?,
+                tolerance: num(&shown, m, "tolerance")?,
             };
         }
     }
