@@ -489,3 +489,39 @@ fn parallel_auto_measures_and_keeps_the_faster_way() {
         "{e}"
     );
 }
+
+/// `--input`: a file drives the integrator's rate u = t (rows at 0 and 1 s, interpolated), held
+/// over each step from its start, so x after n steps of h is the left Riemann sum
+/// h^2 n (n - 1) / 2 of t dt; a column that names no input, or a connected one, is refused
+/// with the file and the variable named.
+#[test]
+fn val_input_file_drives_an_input_by_interpolation() {
+    let d = scratch("input-file");
+    let ssd = write_ssd(&d, &[Comp("i", fmu("mt_integrator"), &[])], &[], 1.0, 0.1);
+    let csv = d.join("in.csv");
+    std::fs::write(&csv, "time,i.u\n0,0\n1,1\n").unwrap();
+    let opts = Options {
+        input: Some(csv.clone()),
+        ..Options::default()
+    };
+    let (_, t) = run_table(&ssd, &opts);
+    let cx = col(&t, "i.x");
+    for (n, r) in t.rows.iter().enumerate() {
+        let want = 0.01 * (n * n.saturating_sub(1)) as f64 / 2.0;
+        // Sums of ten multiples of 0.01: 1e-12 covers their rounding.
+        assert!((r[cx] - want).abs() < 1e-12, "row {n}: {} vs {want}", r[cx]);
+    }
+    std::fs::write(&csv, "time,i.nothing\n0,0\n").unwrap();
+    let w = Wiring::load(&ssd, &[]).unwrap();
+    let err = master::run(&w, &opts, &mut NoRows).unwrap_err().to_string();
+    assert!(
+        err.contains("in.csv") && err.contains("column `i.nothing`: no variable"),
+        "{err}"
+    );
+    std::fs::write(&csv, "time,i.u\n0,0\n1,x\n").unwrap();
+    let err = master::run(&w, &opts, &mut NoRows).unwrap_err().to_string();
+    assert!(
+        err.contains("line 3, column `i.u`: `x` is not a number"),
+        "{err}"
+    );
+}

@@ -33,6 +33,10 @@ pub struct Args {
     /// tolerance.
     #[arg(long, value_name = "TOL", allow_negative_numbers = true)]
     pub tolerance: Option<f64>,
+    /// Drive inputs from a CSV file: `time,comp.var,...` (or bare variable names), linear
+    /// interpolation for continuous Reals, sample and hold for discrete inputs.
+    #[arg(long, value_name = "FILE.csv")]
+    pub input: Option<PathBuf>,
     /// Error-controlled variable macro steps with this relative tolerance.
     #[arg(long, value_name = "TOL", allow_negative_numbers = true)]
     pub variable_step: Option<f64>,
@@ -102,6 +106,7 @@ impl Args {
             parallel_auto: self.parallel_auto,
             tolerance: self.variable_step,
             fmu_tolerance: self.tolerance,
+            input: self.input.clone(),
             step_doubling: self.step_doubling,
             min_step_s: self.min_step,
             max_step_s: self.max_step,

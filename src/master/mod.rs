@@ -19,6 +19,7 @@ pub mod finite;
 mod flatten;
 pub mod fmu;
 pub mod graph;
+pub mod input;
 pub mod instance;
 pub mod interrupt;
 pub mod library;

@@ -89,6 +89,8 @@ pub struct Options {
     pub coupling_tolerance: f64,
     /// A non-finite output returned with fmi2OK ends the run (otherwise: a warning).
     pub strict: bool,
+    /// A CSV file that drives inputs over time (`super::input`).
+    pub input: Option<std::path::PathBuf>,
 }
 
 impl Default for Options {
@@ -115,6 +117,7 @@ impl Default for Options {
             coupling_iterations: 0,
             coupling_tolerance: 1e-12,
             strict: false,
+            input: None,
         }
     }
 }

@@ -64,6 +64,8 @@ pub struct Simulation<'w> {
     initialized: bool,
     /// The tolerance for `fmi2SetupExperiment` that applies to every FMU, if one was given.
     fmu_tolerance: Option<f64>,
+    /// Inputs driven from a file.
+    input: Option<super::input::InputFile>,
     pub(crate) finite: super::finite::FiniteCheck,
 }
 
@@ -136,6 +138,11 @@ impl<'w> Simulation<'w> {
             summary: Summary::default(),
             initialized: false,
             fmu_tolerance: opts.fmu_tolerance.or(w.ssp.settings.tolerance),
+            input: opts
+                .input
+                .as_deref()
+                .map(|p| super::input::InputFile::read(p, w))
+                .transpose()?,
         })
     }
 
@@ -185,6 +192,9 @@ impl<'w> Simulation<'w> {
             i.enter_initialization_mode()?;
         }
         self.initialized = true;
+        if let Some(input) = &self.input {
+            input.apply(&mut self.inst, t0_s)?;
+        }
         for k in 0..self.inst.len() {
             let c = self.plan.gauss_seidel[k];
             self.timed(c, |p, i| p.get_outputs(c, i))?;
@@ -259,6 +269,9 @@ impl<'w> Simulation<'w> {
     /// One macro step attempt from `t_s` over `h_s`, propagation included.
     pub(crate) fn attempt(&mut self, t_s: f64, h_s: f64) -> Result<Attempt> {
         let n = self.inst.len();
+        if let Some(input) = &self.input {
+            input.apply(&mut self.inst, t_s)?;
+        }
         match self.algorithm {
             Algorithm::GaussSeidel => {
                 for k in 0..n {
