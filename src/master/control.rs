@@ -153,7 +153,7 @@ fn run_inner(
     }
     sink.columns(&sim.record_names)?;
     sim.initialize(t0, Some(stop))?;
-    sink.row(t0, sim.fill_row())?;
+    sim.write_row(sink, t0)?;
     let mut progress = Progress {
         enabled: opts.progress,
         started,
@@ -222,7 +222,7 @@ fn on_discard(
                 sim.ports.get_outputs(k, &mut sim.inst[k])?;
             }
             sim.finite.check(sim.w, &sim.ports.values, t_end)?;
-            sink.row(t_end, sim.fill_row())?;
+            sim.write_row(sink, t_end)?;
             return Ok(Some((
                 t_end,
                 format!(
@@ -272,7 +272,7 @@ fn on_discard(
 fn accept(sim: &mut Simulation<'_>, sink: &mut dyn RowSink, t_s: f64) -> Result<Option<String>> {
     sim.finite.check(sim.w, &sim.ports.values, t_s)?;
     sim.summary.steps += 1;
-    sink.row(t_s, sim.fill_row())?;
+    sim.write_row(sink, t_s)?;
     if super::interrupt::requested() {
         return Ok(Some(super::interrupt::STOP_REASON.into()));
     }

@@ -213,12 +213,24 @@ impl RowSink for Csv {
     }
 
     fn row(&mut self, t_s: f64, values: &[f64]) -> Result<()> {
+        self.row_with_text(t_s, values, &[])
+    }
+
+    fn row_with_text(&mut self, t_s: f64, values: &[f64], texts: &[(usize, String)]) -> Result<()> {
         use std::fmt::Write as _;
         self.line.clear();
         // `{:?}` is the shortest text that reads back to the same f64.
         let _ = write!(self.line, "{t_s:?}");
-        for v in values {
-            let _ = write!(self.line, ",{v:?}");
+        for (k, v) in values.iter().enumerate() {
+            match texts.iter().find(|(c, _)| *c == k) {
+                // A String value, always in quotes (so "1.5" stays a text), quotes doubled.
+                Some((_, s)) => {
+                    let _ = write!(self.line, ",\"{}\"", s.replace('"', "\"\""));
+                }
+                None => {
+                    let _ = write!(self.line, ",{v:?}");
+                }
+            }
         }
         self.line.push('\n');
         self.pending.extend_from_slice(self.line.as_bytes());

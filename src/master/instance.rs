@@ -279,6 +279,22 @@ impl Instance {
         self.strict("fmi2GetBoolean", s)
     }
 
+    /// fmi2GetString of one variable, copied (the FMU's pointer is valid only until its next
+    /// call); a null pointer reads as the empty string.
+    pub fn get_string(&mut self, vr: u32) -> Result<String> {
+        let mut p: crate::fmi2::ffi::fmi2String = std::ptr::null();
+        // SAFETY: one value reference and one out pointer.
+        let s = unsafe { (self.lib().get_string)(self.component, &vr, 1, &mut p) };
+        self.strict("fmi2GetString", s)?;
+        if p.is_null() {
+            return Ok(String::new());
+        }
+        // SAFETY: the FMU returns a NUL-terminated string, valid until its next call.
+        Ok(unsafe { std::ffi::CStr::from_ptr(p) }
+            .to_string_lossy()
+            .into_owned())
+    }
+
     /// fmi2SetBoolean.
     pub fn set_boolean(&mut self, vr: &[u32], values: &[i32]) -> Result<()> {
         if vr.is_empty() {

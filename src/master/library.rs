@@ -49,6 +49,8 @@ pub struct Library {
     pub get_integer: GetFn<fmi2Integer>,
     /// fmi2GetBoolean.
     pub get_boolean: GetFn<fmi2Boolean>,
+    /// fmi2GetString.
+    pub get_string: GetFn<crate::fmi2::ffi::fmi2String>,
     /// fmi2SetReal.
     pub set_real: SetFn<fmi2Real>,
     /// fmi2SetInteger.
@@ -148,6 +150,7 @@ impl Library {
             get_real: sym!("fmi2GetReal"),
             get_integer: sym!("fmi2GetInteger"),
             get_boolean: sym!("fmi2GetBoolean"),
+            get_string: sym!("fmi2GetString"),
             set_real: sym!("fmi2SetReal"),
             set_integer: sym!("fmi2SetInteger"),
             set_boolean: sym!("fmi2SetBoolean"),

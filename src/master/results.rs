@@ -10,6 +10,12 @@ pub trait RowSink {
     fn columns(&mut self, names: &[String]) -> Result<()>;
     /// One row at time `t_s`.
     fn row(&mut self, t_s: f64, values: &[f64]) -> Result<()>;
+    /// One row whose columns `texts` (column index, text) hold String values; their numbers
+    /// in `values` are NaN. By default the texts are dropped.
+    fn row_with_text(&mut self, t_s: f64, values: &[f64], texts: &[(usize, String)]) -> Result<()> {
+        let _ = texts;
+        self.row(t_s, values)
+    }
     /// Called at the end of a run, successful or not.
     fn finish(&mut self) -> Result<()> {
         Ok(())
@@ -112,6 +118,10 @@ impl RowSink for Both<'_> {
         self.0.row(t_s, values)?;
         self.1.row(t_s, values)
     }
+    fn row_with_text(&mut self, t_s: f64, values: &[f64], texts: &[(usize, String)]) -> Result<()> {
+        self.0.row_with_text(t_s, values, texts)?;
+        self.1.row_with_text(t_s, values, texts)
+    }
     fn finish(&mut self) -> Result<()> {
         let a = self.0.finish();
         self.1.finish()?;
@@ -127,8 +137,11 @@ pub struct Thinned<'a> {
     inner: &'a mut dyn RowSink,
     interval_s: f64,
     next_s: f64,
-    pending: Option<(f64, Vec<f64>)>,
+    pending: Option<PendingRow>,
 }
+
+/// A row held back by [`Thinned`]: time, values, and the texts of its String columns.
+type PendingRow = (f64, Vec<f64>, Vec<(usize, String)>);
 
 impl<'a> Thinned<'a> {
     /// Thins to one row per `interval_s` (> 0) of simulated time.
@@ -147,26 +160,31 @@ impl RowSink for Thinned<'_> {
         self.inner.columns(names)
     }
     fn row(&mut self, t_s: f64, values: &[f64]) -> Result<()> {
+        self.row_with_text(t_s, values, &[])
+    }
+    fn row_with_text(&mut self, t_s: f64, values: &[f64], texts: &[(usize, String)]) -> Result<()> {
         // A relative slack of 1e-9 interval keeps n*h round-off from skipping a multiple.
         if t_s >= self.next_s - 1e-9 * self.interval_s {
-            self.inner.row(t_s, values)?;
+            self.inner.row_with_text(t_s, values, texts)?;
             self.next_s = ((t_s / self.interval_s + 1e-9).floor() + 1.0) * self.interval_s;
             self.pending = None;
         } else {
             match &mut self.pending {
-                Some((t, v)) => {
+                Some((t, v, x)) => {
                     *t = t_s;
                     v.clear();
                     v.extend_from_slice(values);
+                    x.clear();
+                    x.extend_from_slice(texts);
                 }
-                None => self.pending = Some((t_s, values.to_vec())),
+                None => self.pending = Some((t_s, values.to_vec(), texts.to_vec())),
             }
         }
         Ok(())
     }
     fn finish(&mut self) -> Result<()> {
-        if let Some((t, v)) = self.pending.take() {
-            self.inner.row(t, &v)?;
+        if let Some((t, v, x)) = self.pending.take() {
+            self.inner.row_with_text(t, &v, &x)?;
         }
         self.inner.finish()
     }

@@ -57,6 +57,8 @@ pub struct Simulation<'w> {
     record: Vec<usize>,
     /// Names of the recorded columns.
     pub record_names: Vec<String>,
+    /// The recorded String variables: column, component, value reference.
+    text_columns: Vec<(usize, usize, u32)>,
     stops: Vec<(StopCondition, usize)>,
     fmu_time: Option<Vec<Duration>>,
     pub(crate) summary: Summary,
@@ -122,6 +124,12 @@ impl<'w> Simulation<'w> {
             saved: ports.values.clone(),
             can_rollback,
             record_names: record.iter().map(|&r| w.name(r)).collect(),
+            text_columns: record
+                .iter()
+                .enumerate()
+                .filter(|(_, r)| w.variable(**r).kind == super::description::VarKind::String)
+                .map(|(k, r)| (k, r.comp, w.variable(*r).vr))
+                .collect(),
             record: record.iter().map(|r| ports.slot_of[r]).collect(),
             stops: stops
                 .into_iter()
@@ -417,7 +425,27 @@ impl<'w> Simulation<'w> {
         for (r, &s) in self.row.iter_mut().zip(&self.record) {
             *r = self.ports.values[s];
         }
+        for &(k, _, _) in &self.text_columns {
+            self.row[k] = f64::NAN;
+        }
         &self.row
+    }
+
+    /// Writes the row at `t_s` to `sink`, with the recorded String variables read now.
+    pub(crate) fn write_row(
+        &mut self,
+        sink: &mut dyn super::results::RowSink,
+        t_s: f64,
+    ) -> Result<()> {
+        if self.text_columns.is_empty() {
+            return sink.row(t_s, self.fill_row());
+        }
+        let mut texts = Vec::with_capacity(self.text_columns.len());
+        for &(k, comp, vr) in &self.text_columns {
+            texts.push((k, self.inst[comp].get_string(vr)?));
+        }
+        self.fill_row();
+        sink.row_with_text(t_s, &self.row, &texts)
     }
 
     /// The first stop condition that holds, if any.

@@ -7,6 +7,7 @@ do), a continuous and a discrete input, a feedthrough output and an output named
 - A vendor-style cross-check case (`_in.csv`, `_ref.opt`, `_ref.csv`; the reference written by
   fmpy.simulate_fmu) runs with --input and --tolerance and matches the reference exactly.
 - A name with a comma is quoted in the CSV header (RFC 4180), and --record accepts it.
+- A recorded String output is written as its text, quoted, not as 0.0.
 """
 import csv
 import math
@@ -20,7 +21,7 @@ from master_support import build_pythonfmu, python_env, run_arcc
 PY_VENDOR = '''
 import math
 
-from pythonfmu import Fmi2Causality, Fmi2Slave, Fmi2Variability, Integer, Real
+from pythonfmu import Fmi2Causality, Fmi2Slave, Fmi2Variability, Integer, Real, String
 from pythonfmu.default_experiment import DefaultExperiment
 
 
@@ -42,6 +43,8 @@ class PyVendor(Fmi2Slave):
         self.register_variable(Real("y", causality=Fmi2Causality.output, getter=lambda: 2.0 * self.u))
         self.register_variable(Integer("m", causality=Fmi2Causality.output, variability=Fmi2Variability.discrete, getter=lambda: 3 * self.n))
         self.register_variable(Real("A[1,1]", causality=Fmi2Causality.output, getter=lambda: self.x + self.n))
+        self.register_variable(String("label", causality=Fmi2Causality.output, variability=Fmi2Variability.discrete,
+                                      getter=lambda: f'n = {self.n}, "quoted"'))
 
     def setup_experiment(self, start_time, stop_time, tolerance):
         self.tolerance_used = -1.0 if tolerance is None else tolerance
@@ -147,3 +150,19 @@ def test_names_with_commas_are_quoted_and_recordable(vendor, tmp_path):
     ours = read_ours(out)
     # A[1,1] = x + n, n = 0 without input.
     np.testing.assert_array_equal(ours["PyVendor.A[1,1]"], ours["PyVendor.x"])
+
+
+def test_string_output_is_recorded_as_quoted_text(vendor, tmp_path):
+    """--record of a String output writes its text in quotes (its own quotes doubled), read
+    back by a CSV reader as the FMU's string; with --input, n changes and so does the text."""
+    case = tmp_path / "in.csv"
+    case.write_text(IN_CSV)
+    out = tmp_path / "text.csv"
+    run_arcc("run", vendor, "--record", "PyVendor.label,PyVendor.m", "--input", case, "--out", out,
+             env=python_env())
+    with open(out, newline="") as f:
+        rows = list(csv.reader(f))
+    assert rows[0] == ["time", "PyVendor.label", "PyVendor.m"]
+    assert rows[1][1] == 'n = 0, "quoted"', rows[1]
+    assert rows[-1][1] == 'n = 2, "quoted"', rows[-1]
+    assert '"n = 0, ""quoted"""' in out.read_text().splitlines()[1]
