@@ -35,6 +35,7 @@ pub mod schema;
 pub mod simulation;
 pub mod ssd_text;
 pub mod ssp;
+mod ssp_model;
 pub mod ssv;
 pub mod stop;
 pub mod system;
