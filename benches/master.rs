@@ -170,20 +170,26 @@ fn main() {
     println!("  master, Gauss-Seidel with rollback     {gs_rollback_ns:10.1}   (FMU states saved every step)");
     println!("  master, Jacobi on rayon threads        {parallel_ns:10.1}");
 
-    let python = std::path::Path::new("/work/venv/bin/python");
-    let python = if python.is_file() {
-        python.to_path_buf()
-    } else {
-        "python3".into()
-    };
+    // The README's test venv: ARCC_VENV, else .venv in the checkout (scripts/test-all makes it).
+    let venv = std::env::var_os("ARCC_VENV")
+        .map(std::path::PathBuf::from)
+        .unwrap_or_else(|| root().join(".venv"));
+    let python = venv.join("bin").join("python");
+    if !python.is_file() {
+        println!(
+            "Peers not measured: no {} (make the test venv: python3 -m venv .venv && \
+             .venv/bin/pip install -r tests/python/requirements.txt, or set ARCC_VENV)",
+            python.display()
+        );
+        return;
+    }
     let container_copy = d.join("fmucontainer_chain.fmu");
     let _ = std::fs::remove_file(&container_copy);
-    let peers = std::process::Command::new(python)
+    let peers = std::process::Command::new(&python)
         .arg(root().join("benches/master_peers.py"))
         .arg(fmu_dir())
         .arg((steps / 10).max(1000).to_string())
         .arg(&container_copy)
-        .stderr(std::process::Stdio::null())
         .output();
     match peers {
         Ok(o) if o.status.success() => {
@@ -201,10 +207,18 @@ fn main() {
                     if ns < fastest.0 {
                         fastest = (ns, ns / gs_ns);
                     }
-                    println!("  {key:<38} {ns:10.1}   ({:.1} x our Gauss-Seidel)", ns / gs_ns);
+                    println!(
+                        "  {key:<38} {ns:10.1}   ({:.1} x our Gauss-Seidel)",
+                        ns / gs_ns
+                    );
                 }
             }
-            for (k, e) in v.as_object().into_iter().flatten().filter(|(k, _)| k.ends_with("_error")) {
+            for (k, e) in v
+                .as_object()
+                .into_iter()
+                .flatten()
+                .filter(|(k, _)| k.ends_with("_error"))
+            {
                 println!("  {k}: {e}");
             }
             if let Some((ns, ours)) =
@@ -217,13 +231,24 @@ fn main() {
                     "  fmucontainer_from_rust_ns              {ns:10.1}   ({:.1} x our Gauss-Seidel measured in alternation with it: {ours:.1} ns)",
                     ns / ours
                 );
-                println!("    (the same container FMU, one fmi2DoStep per step from Rust, no Python)");
+                println!(
+                    "    (the same container FMU, one fmi2DoStep per step from Rust, no Python)"
+                );
             }
             if fastest.0.is_finite() {
                 println!("  fastest peer / our Gauss-Seidel: {:.1}", fastest.1);
             }
         }
-        _ => println!("Peers not measured (benches/master_peers.py needs fmpy, libcosimpy, fmu-manipulation-toolbox)"),
+        Ok(o) => println!(
+            "Peers not measured: {} benches/master_peers.py failed ({}): {}",
+            python.display(),
+            o.status,
+            String::from_utf8_lossy(&o.stderr)
+                .lines()
+                .last()
+                .unwrap_or("")
+        ),
+        Err(e) => println!("Peers not measured: cannot run {}: {e}", python.display()),
     }
 }
 

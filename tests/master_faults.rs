@@ -95,6 +95,9 @@ fn no_binary_for_platform_is_named() {
     z.write_all(xml("mt_gain").as_bytes()).unwrap();
     z.start_file("binaries/win64/mt_gain.dll", o).unwrap();
     z.write_all(b"MZ").unwrap();
+    // Platform folders without a binary are not named (issue 13).
+    z.add_directory("binaries/darwin64/", o).unwrap();
+    z.add_directory("binaries/linux64/", o).unwrap();
     z.finish().unwrap();
     let e = open_err(&p);
     assert!(matches!(e, MasterError::NoBinary { .. }), "{e}");

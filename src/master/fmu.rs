@@ -78,8 +78,11 @@ fn no_binary(zip: &Archive, path: &Path, rel: String) -> MasterError {
     let mut found: Vec<String> = zip
         .names()
         .iter()
-        .filter_map(|n| n.strip_prefix("binaries/")?.split('/').next())
-        .filter(|p| !p.is_empty())
+        // Only folders that hold a file (`binaries/win64/x.dll`), not an empty directory entry.
+        .filter_map(|n| {
+            let (platform, file) = n.strip_prefix("binaries/")?.split_once('/')?;
+            (!platform.is_empty() && !file.is_empty() && !file.ends_with('/')).then_some(platform)
+        })
         .map(str::to_string)
         .collect();
     found.sort();
