@@ -240,6 +240,15 @@ fn unconnected_input_is_a_warning() {
         w.warnings,
         ["g.u: input is not connected; it keeps its start value 0"]
     );
+    // A lone FMU with several inputs: one line for all (issue 13).
+    let ssd = write_ssd(&d, &[Comp("m", fmu("mt_point_mass"), &[])], &[], 1.0, 0.1);
+    let w = Wiring::load(&ssd, &[]).unwrap();
+    assert_eq!(w.warnings.len(), 1, "{:?}", w.warnings);
+    assert!(
+        w.warnings[0].starts_with("m: its 2 inputs are not connected (the FMU runs alone)"),
+        "{:?}",
+        w.warnings
+    );
 }
 
 #[test]

@@ -166,17 +166,34 @@ pub fn resolve(w: &mut Wiring, sets: &[String]) -> Result<()> {
             ));
         }
     }
+    let lone = w.components.len() == 1;
+    let mut unconnected = Vec::new();
     for (comp, c) in w.components.iter().enumerate() {
         for (v, sv) in c.fmu.description.variables.iter().enumerate() {
             let r = VarRef { comp, var: v };
             if sv.causality == Causality::Input && !links.iter().any(|l| l.to == r) {
-                w.warnings.push(format!(
-                    "{}.{}: input is not connected; it keeps its start value {}",
-                    c.name,
-                    sv.name,
-                    sv.start.as_deref().unwrap_or("(none)")
-                ));
+                let start = sv.start.as_deref().unwrap_or("(none)");
+                unconnected.push((c.name.clone(), sv.name.clone(), start.to_string()));
             }
+        }
+    }
+    // A lone FMU has every input unconnected: one line for all of them.
+    if lone && unconnected.len() > 1 {
+        let list: Vec<String> = unconnected
+            .iter()
+            .map(|(_, v, s)| format!("{v} = {s}"))
+            .collect();
+        w.warnings.push(format!(
+            "{}: its {} inputs are not connected (the FMU runs alone); they keep their start values: {}",
+            unconnected[0].0,
+            unconnected.len(),
+            list.join(", ")
+        ));
+    } else {
+        for (c, v, s) in unconnected {
+            w.warnings.push(format!(
+                "{c}.{v}: input is not connected; it keeps its start value {s}"
+            ));
         }
     }
     let mut params = Vec::new();
