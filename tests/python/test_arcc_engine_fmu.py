@@ -74,7 +74,8 @@ def test_drops_into_the_ascent_system_by_its_source_alone(tmp_path):
     fmu_dir = (ROOT / "target" / "fmu").as_posix()
     ssd = ssd.replace("../../target/fmu", fmu_dir).replace("rocket_engine.fmu", "arcc_engine.fmu")
     (tmp_path / "SystemStructure.ssd").write_text(ssd)
-    (tmp_path / "ascent.ssv").write_text((src / "ascent.ssv").read_text())
+    for ssv in src.glob("*.ssv"):  # the component-level parameter sets
+        (tmp_path / ssv.name).write_text(ssv.read_text())
     run_arcc("check", tmp_path / "SystemStructure.ssd")
     out = tmp_path / "r.csv"
     run_arcc("run", tmp_path / "SystemStructure.ssd", "--stop-time", "20", "--out", out,

@@ -154,22 +154,47 @@ def fmpy_parameter_set(ssp):
     return ssd, ps
 
 
+FMPY_RUNNER = """
+import sys
+from fmpy.ssp.simulation import simulate_ssp
+from fmpy.ssp.ssd import Parameter, ParameterSet, find_components, read_ssd
+ssd = read_ssd(sys.argv[1])
+ps = ParameterSet(name="bound")
+for c in find_components(ssd.system):
+    for b in c.parameterBindings:
+        for s in b.parameterValues:
+            for p in s.parameters:
+                ps.parameters.append(Parameter(name=f"{c.name}.{p.name}", type=p.type, value=p.value))
+try:
+    simulate_ssp(sys.argv[1], stop_time=1.0, step_size=0.02, parameter_set=ps)
+    print("RAN")
+except Exception as e:
+    print("RAISED", type(e).__name__, e)
+"""
+
+
 def test_fmpy_reads_master_ascent_and_its_runner_zeroes_the_inputs_before_the_first_step(tmp_path):
     """fmpy reads the ascent (schema-valid, all 41 connections resolved to declared
     connectors, the 12 bound parameters read), but its runner starts every connector at 0.0,
     so the first fmi2SetReal gives aerodynamics ambient_temperature_k = 0, which it refuses
     with fmi2Error. If this test fails because fmpy ran the ascent, fmpy has changed: update
-    docs/master.md and compare the trajectory instead."""
-    from fmpy.fmi1 import FMICallException
-    from fmpy.ssp.simulation import simulate_ssp
+    docs/master.md and compare the trajectory instead. The run is in its own process: after
+    the refused call fmpy leaves the FMUs instantiated, and in a long pytest process that has
+    loaded the same FMUs before, fmpy's next fmi2SetReal crashed (SIGSEGV) once."""
+    import subprocess
+    import sys
+
     from fmpy.ssp.ssd import get_connections
 
     ssp = ssp_of(ascent_copy(tmp_path), tmp_path / "ascent.ssp")
     ssd, ps = fmpy_parameter_set(ssp)
     assert len(get_connections(ssd.system)) == 41
     assert {p.name: float(p.value) for p in ps.parameters}["guidance.transition_mach"] == 4.0
-    with pytest.raises(FMICallException, match="fmi2SetReal failed with status 3"):
-        simulate_ssp(str(ssp), stop_time=1.0, step_size=0.02, parameter_set=ps)
+    p = subprocess.run([sys.executable, "-c", FMPY_RUNNER, str(ssp)], capture_output=True, text=True,
+                       timeout=300)
+    assert p.returncode == 0, p.stderr[-2000:]
+    assert "RAISED FMICallException fmi2SetReal failed with status 3" in p.stdout, p.stdout
+    assert "ambient_temperature_k` = 0 is outside its range" in p.stdout + p.stderr, p.stdout + p.stderr
 
 
 def test_fmpy_runner_steps_first_with_zero_inputs_then_as_plain_jacobi(tmp_path):
