@@ -1,5 +1,5 @@
-//! The four-FMU ascent of examples/master_ascent (with its ascent.ssv) flown by the master, in
-//! process, from the runway to the guidance defaults' 100 x 400 km orbit.
+//! The four-FMU ascent of examples/master_ascent (with its component-level .ssv files) flown
+//! by the master, in process, from the runway to the guidance defaults' 100 x 400 km orbit.
 
 mod master_support;
 
