@@ -295,6 +295,21 @@ impl Instance {
             .into_owned())
     }
 
+    /// fmi2SetString of one variable; a value with a NUL byte is refused by name.
+    pub fn set_string(&mut self, vr: u32, value: &str) -> Result<()> {
+        let c = std::ffi::CString::new(value).map_err(|_| {
+            MasterError::Setting(format!(
+                "{}: a String value with a NUL byte cannot be passed to fmi2SetString",
+                self.name
+            ))
+        })?;
+        let p = c.as_ptr();
+        // SAFETY: one value reference and one pointer to a NUL-terminated string that lives
+        // until the call returns (the FMU copies it, FMI 2.0 section 2.1.7).
+        let s = unsafe { (self.lib().set_string)(self.component, &vr, 1, &p) };
+        self.strict("fmi2SetString", s)
+    }
+
     /// fmi2SetBoolean.
     pub fn set_boolean(&mut self, vr: &[u32], values: &[i32]) -> Result<()> {
         if vr.is_empty() {

@@ -57,6 +57,8 @@ pub struct Library {
     pub set_integer: SetFn<fmi2Integer>,
     /// fmi2SetBoolean.
     pub set_boolean: SetFn<fmi2Boolean>,
+    /// fmi2SetString.
+    pub set_string: SetFn<crate::fmi2::ffi::fmi2String>,
     /// fmi2DoStep.
     pub do_step: unsafe extern "C" fn(fmi2Component, fmi2Real, fmi2Real, fmi2Boolean) -> fmi2Status,
     /// fmi2GetBooleanStatus.
@@ -154,6 +156,7 @@ impl Library {
             set_real: sym!("fmi2SetReal"),
             set_integer: sym!("fmi2SetInteger"),
             set_boolean: sym!("fmi2SetBoolean"),
+            set_string: sym!("fmi2SetString"),
             do_step: sym!("fmi2DoStep"),
             get_boolean_status: sym!("fmi2GetBooleanStatus"),
             get_real_status: sym!("fmi2GetRealStatus"),

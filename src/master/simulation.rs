@@ -176,10 +176,7 @@ impl<'w> Simulation<'w> {
             Value::Real(x) => inst.set_real(&vr, &[*x]),
             Value::Integer(i) => inst.set_integer(&vr, &[*i as i32]),
             Value::Boolean(b) => inst.set_boolean(&vr, &[*b as i32]),
-            Value::String(_) => Err(MasterError::Setting(format!(
-                "{}: String parameters are not supported",
-                w.name(r)
-            ))),
+            Value::String(s) => inst.set_string(vr[0], s),
         }
     }
 

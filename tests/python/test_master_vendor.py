@@ -36,6 +36,10 @@ class PyVendor(Fmi2Slave):
         self.n = 0
         self.x = 1.0
         self.tolerance_used = -1.0
+        self.greeting = "hello"
+        self.register_variable(String("greeting", causality=Fmi2Causality.parameter, variability=Fmi2Variability.fixed))
+        self.register_variable(String("greeting_out", causality=Fmi2Causality.output,
+                                      variability=Fmi2Variability.discrete, getter=lambda: self.greeting))
         self.register_variable(Real("u", causality=Fmi2Causality.input))
         self.register_variable(Integer("n", causality=Fmi2Causality.input, variability=Fmi2Variability.discrete))
         self.register_variable(Real("x", causality=Fmi2Causality.output))
@@ -166,3 +170,17 @@ def test_string_output_is_recorded_as_quoted_text(vendor, tmp_path):
     assert rows[1][1] == 'n = 0, "quoted"', rows[1]
     assert rows[-1][1] == 'n = 2, "quoted"', rows[-1]
     assert '"n = 0, ""quoted"""' in out.read_text().splitlines()[1]
+
+
+def test_string_parameter_is_set(vendor, tmp_path):
+    """--set of a String parameter reaches the FMU (fmi2SetString), as its String output shows."""
+    out = tmp_path / "greet.csv"
+    run_arcc("run", vendor, "--set", "PyVendor.greeting=bonjour, monde", "--record", "PyVendor.greeting_out",
+             "--out", out, env=python_env())
+    with open(out, newline="") as f:
+        rows = list(csv.reader(f))
+    assert [r[1] for r in rows[1:]] == ["bonjour, monde"] * 11
+    out2 = tmp_path / "default.csv"
+    run_arcc("run", vendor, "--record", "PyVendor.greeting_out", "--out", out2, env=python_env())
+    with open(out2, newline="") as f:
+        assert list(csv.reader(f))[1][1] == "hello"
