@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """The largest dry mass that each engine still takes to orbit on the same gross mass: a
 bisection over `vehicle_dynamics.dry_mass_kg` with `arcc run`, the propellant load being the
-gross mass minus the dry mass (split between the tanks in the ratio of the system's ascent.ssv
-when it has separate tanks).
+gross mass minus the dry mass (split between the tanks in the ratio of the system's
+vehicle_dynamics.ssv when it has separate tanks).
 
 A run "reaches orbit" when it ends on `guidance.mission_complete` with its lowest altitude under
 J2 (`vehicle_dynamics.j2_periapsis_altitude_m`, the periapsis the guidance targets) within 2 km
@@ -30,9 +30,10 @@ NS = "{http://ssp-standard.org/SSP1/SystemStructureParameterValues}"
 
 def ssv_parameters(ssd):
     p = {}
-    for e in ET.parse(ssd.parent / "ascent.ssv").iter(f"{NS}Parameter"):
-        (v,) = [c for c in e if c.get("value") is not None]
-        p[e.get("name")] = float(v.get("value"))
+    for ssv in ssd.parent.glob("*.ssv"):  # component-level sets: <component>.ssv
+        for e in ET.parse(ssv).iter(f"{NS}Parameter"):
+            (v,) = [c for c in e if c.get("value") is not None]
+            p[f"{ssv.stem}.{e.get('name')}"] = float(v.get("value"))
     return p
 
 

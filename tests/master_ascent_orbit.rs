@@ -1,6 +1,7 @@
 //! The four-FMU ascents flown by the master, in process, from the runway to the guidance
 //! defaults' 100 x 400 km orbit: examples/master_ascent (the ARCC engine) and
-//! examples/rocket_ascent (the same airframe on the pure rocket), each with its ascent.ssv.
+//! examples/rocket_ascent (the same airframe on the pure rocket), each with its
+//! component-level .ssv files.
 
 mod master_support;
 

@@ -95,6 +95,9 @@ fn no_binary_for_platform_is_named() {
     z.write_all(xml("mt_gain").as_bytes()).unwrap();
     z.start_file("binaries/win64/mt_gain.dll", o).unwrap();
     z.write_all(b"MZ").unwrap();
+    // Platform folders without a binary are not named (issue 13).
+    z.add_directory("binaries/darwin64/", o).unwrap();
+    z.add_directory("binaries/linux64/", o).unwrap();
     z.finish().unwrap();
     let e = open_err(&p);
     assert!(matches!(e, MasterError::NoBinary { .. }), "{e}");
@@ -236,6 +239,15 @@ fn unconnected_input_is_a_warning() {
     assert_eq!(
         w.warnings,
         ["g.u: input is not connected; it keeps its start value 0"]
+    );
+    // A lone FMU with several inputs: one line for all (issue 13).
+    let ssd = write_ssd(&d, &[Comp("m", fmu("mt_point_mass"), &[])], &[], 1.0, 0.1);
+    let w = Wiring::load(&ssd, &[]).unwrap();
+    assert_eq!(w.warnings.len(), 1, "{:?}", w.warnings);
+    assert!(
+        w.warnings[0].starts_with("m: its 2 inputs are not connected (the FMU runs alone)"),
+        "{:?}",
+        w.warnings
     );
 }
 

@@ -18,7 +18,8 @@ pub struct Args {
     /// Macro step (s); the initial step with --variable-step.
     #[arg(long, allow_negative_numbers = true)]
     pub step: Option<f64>,
-    /// Coupling algorithm: gauss-seidel or jacobi.
+    /// Coupling algorithm: gauss-seidel, jacobi (with propagation at each point) or
+    /// plain-jacobi (libcosim's).
     #[arg(long)]
     pub algorithm: Option<String>,
     /// Jacobi only: step the FMUs on parallel threads (pays off for heavy FMUs only).
@@ -27,6 +28,15 @@ pub struct Args {
     /// Jacobi only: time the first steps with and without threads and keep the faster.
     #[arg(long)]
     pub parallel_auto: bool,
+    /// The relative tolerance passed to each FMU's fmi2SetupExperiment (for FMUs with an
+    /// internal solver); default: the system annotation's, then each FMU's DefaultExperiment
+    /// tolerance.
+    #[arg(long, value_name = "TOL", allow_negative_numbers = true)]
+    pub tolerance: Option<f64>,
+    /// Drive inputs from a CSV file: `time,comp.var,...` (or bare variable names), linear
+    /// interpolation for continuous Reals, sample and hold for discrete inputs.
+    #[arg(long, value_name = "FILE.csv")]
+    pub input: Option<PathBuf>,
     /// Error-controlled variable macro steps with this relative tolerance.
     #[arg(long, value_name = "TOL", allow_negative_numbers = true)]
     pub variable_step: Option<f64>,
@@ -42,8 +52,9 @@ pub struct Args {
     /// Set a parameter or input start: component.variable=value (repeatable).
     #[arg(long = "set", value_name = "COMP.VAR=VALUE")]
     pub sets: Vec<String>,
-    /// Variables to record, comma separated (default: every output).
-    #[arg(long, value_delimiter = ',')]
+    /// Variables to record, comma separated (default: every output); commas inside brackets
+    /// or double quotes belong to the name (`a.A[1,1]`).
+    #[arg(long)]
     pub record: Vec<String>,
     /// Stop when a Boolean becomes true (`comp.var`) or a threshold is crossed (`comp.var < 0`).
     #[arg(long = "stop-when")]
@@ -94,10 +105,16 @@ impl Args {
             parallel: self.parallel,
             parallel_auto: self.parallel_auto,
             tolerance: self.variable_step,
+            fmu_tolerance: self.tolerance,
+            input: self.input.clone(),
             step_doubling: self.step_doubling,
             min_step_s: self.min_step,
             max_step_s: self.max_step,
-            record: self.record.clone(),
+            record: self
+                .record
+                .iter()
+                .flat_map(|r| crate::master::csv::split_names(r))
+                .collect(),
             stop_when: self.stop_when.clone(),
             rollback: !self.no_rollback,
             coupling_iterations: self.iterate,

@@ -279,6 +279,37 @@ impl Instance {
         self.strict("fmi2GetBoolean", s)
     }
 
+    /// fmi2GetString of one variable, copied (the FMU's pointer is valid only until its next
+    /// call); a null pointer reads as the empty string.
+    pub fn get_string(&mut self, vr: u32) -> Result<String> {
+        let mut p: crate::fmi2::ffi::fmi2String = std::ptr::null();
+        // SAFETY: one value reference and one out pointer.
+        let s = unsafe { (self.lib().get_string)(self.component, &vr, 1, &mut p) };
+        self.strict("fmi2GetString", s)?;
+        if p.is_null() {
+            return Ok(String::new());
+        }
+        // SAFETY: the FMU returns a NUL-terminated string, valid until its next call.
+        Ok(unsafe { std::ffi::CStr::from_ptr(p) }
+            .to_string_lossy()
+            .into_owned())
+    }
+
+    /// fmi2SetString of one variable; a value with a NUL byte is refused by name.
+    pub fn set_string(&mut self, vr: u32, value: &str) -> Result<()> {
+        let c = std::ffi::CString::new(value).map_err(|_| {
+            MasterError::Setting(format!(
+                "{}: a String value with a NUL byte cannot be passed to fmi2SetString",
+                self.name
+            ))
+        })?;
+        let p = c.as_ptr();
+        // SAFETY: one value reference and one pointer to a NUL-terminated string that lives
+        // until the call returns (the FMU copies it, FMI 2.0 section 2.1.7).
+        let s = unsafe { (self.lib().set_string)(self.component, &vr, 1, &p) };
+        self.strict("fmi2SetString", s)
+    }
+
     /// fmi2SetBoolean.
     pub fn set_boolean(&mut self, vr: &[u32], values: &[i32]) -> Result<()> {
         if vr.is_empty() {

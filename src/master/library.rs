@@ -49,12 +49,16 @@ pub struct Library {
     pub get_integer: GetFn<fmi2Integer>,
     /// fmi2GetBoolean.
     pub get_boolean: GetFn<fmi2Boolean>,
+    /// fmi2GetString.
+    pub get_string: GetFn<crate::fmi2::ffi::fmi2String>,
     /// fmi2SetReal.
     pub set_real: SetFn<fmi2Real>,
     /// fmi2SetInteger.
     pub set_integer: SetFn<fmi2Integer>,
     /// fmi2SetBoolean.
     pub set_boolean: SetFn<fmi2Boolean>,
+    /// fmi2SetString.
+    pub set_string: SetFn<crate::fmi2::ffi::fmi2String>,
     /// fmi2DoStep.
     pub do_step: unsafe extern "C" fn(fmi2Component, fmi2Real, fmi2Real, fmi2Boolean) -> fmi2Status,
     /// fmi2GetBooleanStatus.
@@ -148,9 +152,11 @@ impl Library {
             get_real: sym!("fmi2GetReal"),
             get_integer: sym!("fmi2GetInteger"),
             get_boolean: sym!("fmi2GetBoolean"),
+            get_string: sym!("fmi2GetString"),
             set_real: sym!("fmi2SetReal"),
             set_integer: sym!("fmi2SetInteger"),
             set_boolean: sym!("fmi2SetBoolean"),
+            set_string: sym!("fmi2SetString"),
             do_step: sym!("fmi2DoStep"),
             get_boolean_status: sym!("fmi2GetBooleanStatus"),
             get_real_status: sym!("fmi2GetRealStatus"),

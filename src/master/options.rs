@@ -8,8 +8,21 @@ use super::loops::LoopSettings;
 pub enum Algorithm {
     /// Components step one after the other, each with the newest outputs of those before it.
     GaussSeidel,
-    /// Every component steps from the same communication point.
+    /// Every component steps from the same communication point; then the feedthrough
+    /// outputs are brought up to date at the new point (propagation), so each FMU's inputs
+    /// are consistent with the outputs they depend on.
     Jacobi,
+    /// Plain Jacobi, as libcosim steps: every component steps from the same communication
+    /// point with the outputs read at the end of the previous step, and nothing is
+    /// re-evaluated in between (a feedthrough output lags its inputs by one step).
+    PlainJacobi,
+}
+
+impl Algorithm {
+    /// Whether the components step from the same point (and may step on threads).
+    pub fn is_jacobi(self) -> bool {
+        matches!(self, Self::Jacobi | Self::PlainJacobi)
+    }
 }
 
 impl std::str::FromStr for Algorithm {
@@ -18,8 +31,9 @@ impl std::str::FromStr for Algorithm {
         match s.to_ascii_lowercase().replace('_', "-").as_str() {
             "gauss-seidel" | "gs" => Ok(Self::GaussSeidel),
             "jacobi" => Ok(Self::Jacobi),
+            "plain-jacobi" | "jacobi-plain" => Ok(Self::PlainJacobi),
             _ => Err(MasterError::Setting(format!(
-                "unknown algorithm `{s}` (gauss-seidel or jacobi)"
+                "unknown algorithm `{s}` (gauss-seidel, jacobi or plain-jacobi)"
             ))),
         }
     }
@@ -43,6 +57,10 @@ pub struct Options {
     pub parallel_auto: bool,
     /// Error-controlled variable steps with this tolerance.
     pub tolerance: Option<f64>,
+    /// The relative tolerance passed to every FMU's `fmi2SetupExperiment` (for FMUs with an
+    /// internal solver). `None`: the system annotation's `tolerance`, then each FMU's own
+    /// `DefaultExperiment tolerance`, as fmpy does; an FMU that declares none gets none.
+    pub fmu_tolerance: Option<f64>,
     /// Variable steps: estimate the error by step doubling (one step against two half
     /// steps) instead of the change of the connected inputs.
     pub step_doubling: bool,
@@ -71,6 +89,8 @@ pub struct Options {
     pub coupling_tolerance: f64,
     /// A non-finite output returned with fmi2OK ends the run (otherwise: a warning).
     pub strict: bool,
+    /// A CSV file that drives inputs over time (`super::input`).
+    pub input: Option<std::path::PathBuf>,
 }
 
 impl Default for Options {
@@ -83,6 +103,7 @@ impl Default for Options {
             parallel: false,
             parallel_auto: false,
             tolerance: None,
+            fmu_tolerance: None,
             step_doubling: false,
             min_step_s: None,
             max_step_s: None,
@@ -96,6 +117,7 @@ impl Default for Options {
             coupling_iterations: 0,
             coupling_tolerance: 1e-12,
             strict: false,
+            input: None,
         }
     }
 }

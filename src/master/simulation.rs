@@ -20,8 +20,9 @@ use std::time::{Duration, Instant};
 pub(crate) enum Attempt {
     /// Every FMU completed the step.
     Done,
-    /// This component returned fmi2Discard.
-    Discarded(usize),
+    /// This component returned fmi2Discard; the flag says whether every other component
+    /// completed the step.
+    Discarded(usize, bool),
 }
 
 /// How many timed Jacobi steps each way `Options::parallel_auto` takes before it decides.
@@ -56,11 +57,17 @@ pub struct Simulation<'w> {
     record: Vec<usize>,
     /// Names of the recorded columns.
     pub record_names: Vec<String>,
+    /// The recorded String variables: column, component, value reference.
+    text_columns: Vec<(usize, usize, u32)>,
     stops: Vec<(StopCondition, usize)>,
     fmu_time: Option<Vec<Duration>>,
     pub(crate) summary: Summary,
     pub(crate) row: Vec<f64>,
     initialized: bool,
+    /// The tolerance for `fmi2SetupExperiment` that applies to every FMU, if one was given.
+    fmu_tolerance: Option<f64>,
+    /// Inputs driven from a file.
+    input: Option<super::input::InputFile>,
     pub(crate) finite: super::finite::FiniteCheck,
 }
 
@@ -111,13 +118,18 @@ impl<'w> Simulation<'w> {
             plan: std::sync::Arc::new(graph::plan(w)),
             algorithm,
             parallel: opts.parallel,
-            auto_threads: (opts.parallel_auto && algorithm == Algorithm::Jacobi)
-                .then(AutoThreads::default),
+            auto_threads: (opts.parallel_auto && algorithm.is_jacobi()).then(AutoThreads::default),
             loops: opts.loops,
             states: vec![std::ptr::null_mut(); n],
             saved: ports.values.clone(),
             can_rollback,
             record_names: record.iter().map(|&r| w.name(r)).collect(),
+            text_columns: record
+                .iter()
+                .enumerate()
+                .filter(|(_, r)| w.variable(**r).kind == super::description::VarKind::String)
+                .map(|(k, r)| (k, r.comp, w.variable(*r).vr))
+                .collect(),
             record: record.iter().map(|r| ports.slot_of[r]).collect(),
             stops: stops
                 .into_iter()
@@ -133,6 +145,12 @@ impl<'w> Simulation<'w> {
             fmu_time: opts.profile.then(|| vec![Duration::ZERO; n]),
             summary: Summary::default(),
             initialized: false,
+            fmu_tolerance: opts.fmu_tolerance.or(w.ssp.settings.tolerance),
+            input: opts
+                .input
+                .as_deref()
+                .map(|p| super::input::InputFile::read(p, w))
+                .transpose()?,
         })
     }
 
@@ -158,10 +176,7 @@ impl<'w> Simulation<'w> {
             Value::Real(x) => inst.set_real(&vr, &[*x]),
             Value::Integer(i) => inst.set_integer(&vr, &[*i as i32]),
             Value::Boolean(b) => inst.set_boolean(&vr, &[*b as i32]),
-            Value::String(_) => Err(MasterError::Setting(format!(
-                "{}: String parameters are not supported",
-                w.name(r)
-            ))),
+            Value::String(s) => inst.set_string(vr[0], s),
         }
     }
 
@@ -170,7 +185,10 @@ impl<'w> Simulation<'w> {
     pub fn initialize(&mut self, t0_s: f64, stop_s: Option<f64>) -> Result<()> {
         for i in &mut self.inst {
             i.time_s = t0_s;
-            i.setup_experiment(None, t0_s, stop_s)?;
+            let tolerance = self
+                .fmu_tolerance
+                .or(i.fmu.description.default_experiment.tolerance);
+            i.setup_experiment(tolerance, t0_s, stop_s)?;
         }
         for (r, v) in &self.w.parameters {
             Self::apply(&mut self.inst[r.comp], self.w, *r, v)?;
@@ -179,6 +197,9 @@ impl<'w> Simulation<'w> {
             i.enter_initialization_mode()?;
         }
         self.initialized = true;
+        if let Some(input) = &self.input {
+            input.apply(&mut self.inst, t0_s)?;
+        }
         for k in 0..self.inst.len() {
             let c = self.plan.gauss_seidel[k];
             self.timed(c, |p, i| p.get_outputs(c, i))?;
@@ -253,6 +274,9 @@ impl<'w> Simulation<'w> {
     /// One macro step attempt from `t_s` over `h_s`, propagation included.
     pub(crate) fn attempt(&mut self, t_s: f64, h_s: f64) -> Result<Attempt> {
         let n = self.inst.len();
+        if let Some(input) = &self.input {
+            input.apply(&mut self.inst, t_s)?;
+        }
         match self.algorithm {
             Algorithm::GaussSeidel => {
                 for k in 0..n {
@@ -266,15 +290,16 @@ impl<'w> Simulation<'w> {
                         Ok(o)
                     })?;
                     if out == Outcome::Discard {
-                        return Ok(Attempt::Discarded(c));
+                        return Ok(Attempt::Discarded(c, k + 1 == n));
                     }
                 }
             }
-            Algorithm::Jacobi => {
+            Algorithm::Jacobi | Algorithm::PlainJacobi => {
                 for c in 0..n {
                     self.timed(c, |p, i| p.set_inputs(c, i))?;
                 }
                 let mut discarded = None;
+                let mut discards = 0usize;
                 // parallel_auto: alternate the two ways until both have their samples.
                 let timing = self.auto_threads.as_ref().map(|a| {
                     self.parallel = a.parallel_ns.len() < a.sequential_ns.len();
@@ -287,8 +312,9 @@ impl<'w> Simulation<'w> {
                         .map(|i| i.do_step(t_s, h_s))
                         .collect();
                     for (c, o) in outcomes.into_iter().enumerate() {
-                        if o? == Outcome::Discard && discarded.is_none() {
-                            discarded = Some(c);
+                        if o? == Outcome::Discard {
+                            discards += 1;
+                            discarded.get_or_insert(c);
                         }
                     }
                 } else {
@@ -296,7 +322,10 @@ impl<'w> Simulation<'w> {
                     let mut first_error = None;
                     for c in 0..n {
                         match self.timed(c, |_, i| i.do_step(t_s, h_s)) {
-                            Ok(Outcome::Discard) if discarded.is_none() => discarded = Some(c),
+                            Ok(Outcome::Discard) => {
+                                discards += 1;
+                                discarded.get_or_insert(c);
+                            }
                             Ok(_) => {}
                             Err(e) => {
                                 first_error.get_or_insert(e);
@@ -311,14 +340,16 @@ impl<'w> Simulation<'w> {
                     self.record_auto_threads(1e9 * t0.elapsed().as_secs_f64());
                 }
                 if let Some(c) = discarded {
-                    return Ok(Attempt::Discarded(c));
+                    return Ok(Attempt::Discarded(c, discards == 1));
                 }
                 for c in 0..n {
                     self.timed(c, |p, i| p.get_outputs(c, i))?;
                 }
             }
         }
-        self.propagate_blocks(t_s + h_s, self.algorithm == Algorithm::GaussSeidel)?;
+        if self.algorithm != Algorithm::PlainJacobi {
+            self.propagate_blocks(t_s + h_s, self.algorithm == Algorithm::GaussSeidel)?;
+        }
         Ok(Attempt::Done)
     }
 
@@ -391,7 +422,27 @@ impl<'w> Simulation<'w> {
         for (r, &s) in self.row.iter_mut().zip(&self.record) {
             *r = self.ports.values[s];
         }
+        for &(k, _, _) in &self.text_columns {
+            self.row[k] = f64::NAN;
+        }
         &self.row
+    }
+
+    /// Writes the row at `t_s` to `sink`, with the recorded String variables read now.
+    pub(crate) fn write_row(
+        &mut self,
+        sink: &mut dyn super::results::RowSink,
+        t_s: f64,
+    ) -> Result<()> {
+        if self.text_columns.is_empty() {
+            return sink.row(t_s, self.fill_row());
+        }
+        let mut texts = Vec::with_capacity(self.text_columns.len());
+        for &(k, comp, vr) in &self.text_columns {
+            texts.push((k, self.inst[comp].get_string(vr)?));
+        }
+        self.fill_row();
+        sink.row_with_text(t_s, &self.row, &texts)
     }
 
     /// The first stop condition that holds, if any.

@@ -96,11 +96,13 @@ def independent_run():
         dst = comps[c.get("endElement")]
         dst.inputs.append((dst.vars[c.get("endConnector")], c.get("startElement"), c.get("startConnector")))
     params = {}
-    for b in tree.iter(f"{{{NS['ssd']}}}ParameterBinding"):
-        ssv = ET.parse(SSD.parent / b.get("source"))
-        for p in ssv.iter(f"{{{NS['ssv']}}}Parameter"):
-            (val,) = [e for e in p if e.get("value") is not None]
-            params[p.get("name")] = float(val.get("value")) if val.tag.endswith("Real") else val.get("value")
+    for c in tree.iter(f"{{{NS['ssd']}}}Component"):  # component-level bindings
+        for b in c.iter(f"{{{NS['ssd']}}}ParameterBinding"):
+            ssv = ET.parse(SSD.parent / b.get("source"))
+            for p in ssv.iter(f"{{{NS['ssv']}}}Parameter"):
+                (val,) = [e for e in p if e.get("value") is not None]
+                value = float(val.get("value")) if val.tag.endswith("Real") else val.get("value")
+                params[f"{c.get('name')}.{p.get('name')}"] = value
     gs, prop = check_orders()
     position = {c: k for k, c in enumerate(gs)}
     # Stale after a sweep: a feedthrough component fed by one stepped after it.

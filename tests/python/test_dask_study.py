@@ -276,7 +276,8 @@ def test_shipped_system_gives_the_same_rows(client2, tmp_path):
     names = zipfile.ZipFile(io.BytesIO(arcc_cosim.shipping.bundle(SYSTEM))).namelist()
     assert names[0] == "SystemStructure.ssd"
     assert sorted(n.split("_", 1)[1] for n in names[1:]) == sorted(
-        ["ascent.ssv", "vehicle_dynamics.fmu", "aerodynamics.fmu", "guidance.fmu", "rocket_engine.fmu"])
+        ["vehicle_dynamics.ssv", "aerodynamics.ssv", "guidance.ssv",
+         "vehicle_dynamics.fmu", "aerodynamics.fmu", "guidance.fmu", "rocket_engine.fmu"])
 
 
 def test_bad_study_descriptions_are_refused_by_name():
