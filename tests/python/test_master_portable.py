@@ -22,14 +22,16 @@ from fmpy.util import read_csv
 from conftest import FMU_DIR, ROOT
 from master_support import master_fmu, run_arcc, write_ssd
 
-ASCENT = ROOT / "examples" / "master_ascent"
+EXAMPLES = ROOT / "examples"
 
 
-def ascent_copy(tmp_path: pathlib.Path) -> pathlib.Path:
-    """examples/master_ascent with the FMUs it names, in the same relative layout
-    (examples/master_ascent/../../target/fmu), so that the .ssd is used unchanged."""
-    d = tmp_path / "examples" / "master_ascent"
-    shutil.copytree(ASCENT, d)
+def ascent_copy(tmp_path: pathlib.Path, system: str = "rocket_ascent") -> pathlib.Path:
+    """examples/<system> with the FMUs it names, in the same relative layout
+    (examples/<system>/../../target/fmu), so that the .ssd is used unchanged. The default is
+    the pure-rocket ascent, on which the figures below were measured (the ARCC engine's
+    master_ascent costs a millisecond a step)."""
+    d = tmp_path / "examples" / system
+    shutil.copytree(EXAMPLES / system, d)
     text = (d / "SystemStructure.ssd").read_text()
     for src in set(re.findall(r'source="([^"]+\.fmu)"', text)):
         dest = (d / src).resolve()
@@ -71,12 +73,13 @@ def libcosim_run(d: pathlib.Path, step_ns: int, steps: int, names):
     return {n: rows[:, k] for k, n in enumerate(names)}
 
 
-def test_val_libcosim_applies_the_component_bindings_of_master_ascent(tmp_path):
+@pytest.mark.parametrize("system,count", [("rocket_ascent", 12), ("master_ascent", 17)])
+def test_val_libcosim_applies_the_component_bindings_of_the_ascents(tmp_path, system, count):
     """Every parameter of the ascent's .ssv files reaches the FMUs in libcosim (read back
     after the first step); transition_mach is 4 there, 6 without the binding."""
-    d = ascent_copy(tmp_path)
+    d = ascent_copy(tmp_path, system)
     params = bound_parameters(d)
-    assert len(params) == 12 and params["guidance.transition_mach"] == 4.0
+    assert len(params) == count and params["guidance.transition_mach"] == 4.0
     got = libcosim_run(d, 20_000_000, 1, list(params))
     for name, value in params.items():
         assert got[name][0] == value, name
@@ -174,7 +177,7 @@ except Exception as e:
 
 
 def test_fmpy_reads_master_ascent_and_its_runner_zeroes_the_inputs_before_the_first_step(tmp_path):
-    """fmpy reads the ascent (schema-valid, all 41 connections resolved to declared
+    """fmpy reads the ascent (schema-valid, all 44 connections resolved to declared
     connectors, the 12 bound parameters read), but its runner starts every connector at 0.0,
     so the first fmi2SetReal gives aerodynamics ambient_temperature_k = 0, which it refuses
     with fmi2Error. If this test fails because fmpy ran the ascent, fmpy has changed: update
@@ -188,7 +191,7 @@ def test_fmpy_reads_master_ascent_and_its_runner_zeroes_the_inputs_before_the_fi
 
     ssp = ssp_of(ascent_copy(tmp_path), tmp_path / "ascent.ssp")
     ssd, ps = fmpy_parameter_set(ssp)
-    assert len(get_connections(ssd.system)) == 41
+    assert len(get_connections(ssd.system)) == 44
     assert {p.name: float(p.value) for p in ps.parameters}["guidance.transition_mach"] == 4.0
     p = subprocess.run([sys.executable, "-c", FMPY_RUNNER, str(ssp)], capture_output=True, text=True,
                        timeout=300)

@@ -1,6 +1,7 @@
 """Issue 11: the orbit the ascent inserts into stays above the target periapsis.
 
-The rocket ascent (examples/master_ascent, bundled master) flies to mission_complete; its
+Each ascent (examples/master_ascent on the ARCC engine, examples/rocket_ascent on the pure
+rocket; bundled master) flies to mission_complete; its
 final state then starts the vehicle_dynamics FMU alone in fmpy, coasting (no thrust, no
 aerodynamic force: above 100 km drag is negligible over hours) for 10 orbits with J2. The
 lowest altitude (|r| - equatorial radius, the convention of the periapsis outputs) must never
@@ -10,6 +11,7 @@ import csv
 import math
 
 import fmpy
+import pytest
 
 from conftest import ROOT, fmu_path
 from master_support import run_arcc
@@ -21,9 +23,10 @@ STATE = ["latitude_rad", "longitude_rad", "altitude_m", "speed_m_s", "flight_pat
          "j2_periapsis_altitude_m", "j2_apoapsis_altitude_m"]
 
 
-def test_ten_j2_orbits_after_insertion_stay_above_target_minus_1km(tmp_path):
+@pytest.mark.parametrize("system", ["master_ascent", "rocket_ascent"])
+def test_ten_j2_orbits_after_insertion_stay_above_target_minus_1km(tmp_path, system):
     out = tmp_path / "ascent.csv"
-    run_arcc("run", str(ROOT / "examples/master_ascent/SystemStructure.ssd"),
+    run_arcc("run", str(ROOT / f"examples/{system}/SystemStructure.ssd"),
              "--stop-when", "guidance.mission_complete",
              "--stop-when", "vehicle_dynamics.altitude_m < -1",
              "--output-interval", "100",
