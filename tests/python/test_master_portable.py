@@ -112,6 +112,30 @@ def test_val_plain_jacobi_matches_libcosim_on_the_ascent_bit_for_bit(tmp_path):
     assert ours["vehicle_dynamics.speed_m_s"][-1] > 900.0
 
 
+def test_val_plain_jacobi_matches_libcosim_on_the_arcc_ascent_bit_for_bit(tmp_path):
+    """The ARCC ascent (examples/master_ascent, unchanged) in libcosim against our plain Jacobi
+    mode over its first 300 s (runway, ejector, ram, scram), at the 1/64 s step where both
+    clocks give the same doubles: the issue's bound is 1e-9 relative; measured: identical."""
+    d = ascent_copy(tmp_path, "master_ascent")
+    out = tmp_path / "ours.csv"
+    run_arcc("run", d / "SystemStructure.ssd", "--algorithm", "plain-jacobi", "--step", "0.015625",
+             "--stop-time", "300", "--out", out)
+    ours = read_csv(out)
+    names = [f"vehicle_dynamics.{v}" for v in ("altitude_m", "speed_m_s", "mass_kg", "pitch_rad",
+                                               "lox_remaining_kg", "lh2_remaining_kg")]
+    names += ["aerodynamics.lift_n", "engine.thrust_axial_n", "engine.air_flow_kg_s",
+              "guidance.throttle"]
+    theirs = libcosim_run(d, 15_625_000, 19200, names)
+    assert len(ours) == 19201
+    for n in names:
+        col = ours[n][1:]
+        scale = max(np.max(np.abs(col)), 1.0)
+        np.testing.assert_allclose(col, theirs[n], rtol=1e-9, atol=1e-9 * scale, err_msg=n)
+    # Not constants: the engine passes its ejector, ram and scram phases on the way to Mach 8+.
+    assert set(np.unique(ours["engine.operating_phase"])) >= {0, 1, 2}
+    assert ours["vehicle_dynamics.mach"][-1] > 8.0
+
+
 def test_propagating_jacobi_differs_from_libcosim_by_the_documented_amount(tmp_path):
     """Our default Jacobi re-evaluates feedthrough FMUs at each point, so it is not libcosim's
     scheme: on the ascent's first 120 s (1/64 s steps) the largest difference of the pitch,
