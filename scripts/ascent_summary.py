@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """The summary of an ascent run: reads the master's CSV (`arcc run ... --out out/ascent.csv`),
-prints a table and writes `<out>_summary.json` and `<out>_path.svg` (the Mach-altitude path
-over lines of constant dynamic pressure, and Isp and thrust augmentation against Mach).
+prints a table and writes `<out>_summary.json`, `<out>_path.svg` (the Mach-altitude path
+over lines of constant dynamic pressure, and Isp and thrust augmentation against Mach) and
+`<out>_climb.svg` (the powered flight in air against time).
 
 Standard library only, so that the README's first command needs no Python packages.
 
@@ -152,11 +153,16 @@ def panel(x0, y0, w, h, xr, yr, xlabel, ylabel, title):
            f'<text x="{x0 + w / 2}" y="{y0 + h + 34}" text-anchor="middle" font-size="12">{xlabel}</text>',
            f'<text x="{x0 - 42}" y="{y0 + h / 2}" text-anchor="middle" font-size="12" '
            f'transform="rotate(-90 {x0 - 42} {y0 + h / 2})">{ylabel}</text>']
+    def tick(v, span):
+        return f"{0.0 if abs(v) < 1e-6 * span else v:.4g}"
+
     for i in range(6):
         xv = xr[0] + i * (xr[1] - xr[0]) / 5
         yv = yr[0] + i * (yr[1] - yr[0]) / 5
-        out.append(f'<text x="{sx(xv):.1f}" y="{y0 + h + 16}" text-anchor="middle" font-size="11">{xv:g}</text>')
-        out.append(f'<text x="{x0 - 6}" y="{sy(yv) + 4:.1f}" text-anchor="end" font-size="11">{yv:g}</text>')
+        out.append(f'<text x="{sx(xv):.1f}" y="{y0 + h + 16}" text-anchor="middle" font-size="11">'
+                   f'{tick(xv, xr[1] - xr[0])}</text>')
+        out.append(f'<text x="{x0 - 6}" y="{sy(yv) + 4:.1f}" text-anchor="end" font-size="11">'
+                   f'{tick(yv, yr[1] - yr[0])}</text>')
     return out, sx, sy
 
 
@@ -196,6 +202,46 @@ def path_svg(rows):
     return "\n".join(parts)
 
 
+def climb_svg(rows):
+    """The powered flight in air (until q stays below 1 kPa, plus a tenth), against time:
+    altitude, Mach, q, Isp, thrust and augmentation, both tanks, and the two phases."""
+    t = col(rows, "time")
+    q = col(rows, "vehicle_dynamics.dynamic_pressure_pa")
+    last = max((k for k in range(len(rows)) if q[k] > 1e3), default=len(rows) - 1)
+    end = min(len(rows) - 1, int(last * 1.1) + 1)
+    t_end = t[end]
+    series = [
+        ("altitude (km)", [a / 1e3 for a in col(rows, "vehicle_dynamics.altitude_m")]),
+        ("Mach", col(rows, "vehicle_dynamics.mach")),
+        ("q (kPa)", [x / 1e3 for x in q]),
+        ("Isp (s)", col(rows, "engine.specific_impulse_s")),
+        ("thrust (MN)", [x / 1e6 for x in col(rows, "engine.thrust_axial_n")]),
+        ("thrust augmentation", col(rows, "engine.thrust_augmentation", 0.0)),
+        ("LOX left (t)", [x / 1e3 for x in col(rows, "vehicle_dynamics.lox_remaining_kg", 0.0)]),
+        ("LH2 left (t)", [x / 1e3 for x in col(rows, "vehicle_dynamics.lh2_remaining_kg", 0.0)]),
+        ("engine phase: 0 ejector, 1 ram, 2 scram, 3 rocket", col(rows, "engine.operating_phase", 3.0)),
+        ("guidance phase", col(rows, "guidance.phase")),
+    ]
+    w, h, cols = 420, 170, 2
+    n_rows = (len(series) + 1) // cols
+    width, height = cols * (w + 110), n_rows * (h + 70) + 40
+    parts = [f'<svg xmlns="http://www.w3.org/2000/svg" width="{width}" height="{height}" font-family="sans-serif">',
+             f'<rect width="{width}" height="{height}" fill="white"/>',
+             f'<text x="{width / 2}" y="22" text-anchor="middle" font-size="15">The climb in air: 0 to {t_end:.0f} s</text>']
+    for i, (label, ys) in enumerate(series):
+        x0 = 70 + (i % cols) * (w + 110)
+        y0 = 50 + (i // cols) * (h + 70)
+        seg = ys[: end + 1]
+        lo, hi = min(seg), max(seg)
+        if hi - lo < 1e-12:
+            lo, hi = lo - 1, hi + 1
+        out, sx, sy = panel(x0, y0, w, h, (0, t_end), (lo, hi), "time (s)", "", label)
+        parts += [o for o in out if "rotate" not in o]
+        parts.append(polyline(list(zip(t[: end + 1], seg)), sx, sy, "#c33", 1.4))
+    parts.append("</svg>")
+    return "\n".join(parts)
+
+
 def main():
     if len(sys.argv) != 2:
         sys.exit("usage: ascent_summary.py RESULTS.csv")
@@ -205,6 +251,7 @@ def main():
     stem = src.with_suffix("")
     Path(f"{stem}_summary.json").write_text(json.dumps(s, indent=2) + "\n")
     Path(f"{stem}_path.svg").write_text(path_svg(rows))
+    Path(f"{stem}_climb.svg").write_text(climb_svg(rows))
     o = s["insertion_orbit"]
     print(f"{src}: {'orbit' if s['mission_complete'] else 'NO ORBIT'} at t = {s['stop_time_s']:.1f} s: "
           f"lowest x highest altitude under J2 {o['j2_periapsis_altitude_m'] / 1e3:.2f} x "
@@ -224,7 +271,7 @@ def main():
     l = s["losses"]
     print(f"  losses: gravity {l['gravity_m_s']:.0f} m/s, drag {l['drag_m_s']:.0f} m/s, "
           f"steering {l['steering_m_s']:.0f} m/s")
-    print(f"  wrote {stem}_summary.json and {stem}_path.svg")
+    print(f"  wrote {stem}_summary.json, {stem}_path.svg and {stem}_climb.svg")
 
 
 if __name__ == "__main__":
