@@ -22,7 +22,7 @@ pub mod propellants;
 pub mod rocket;
 pub mod species;
 
-pub use combustion::{h2_air_flame, h2_air_reactants, mix_streams, Stream};
+pub use combustion::{h2_air_flame, h2_air_reactants};
 pub use equilibrium::{
     equilibrium_hp, equilibrium_sp, equilibrium_tp, frozen_hp, frozen_sp, frozen_tp,
     EquilibriumState,
