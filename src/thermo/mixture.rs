@@ -192,6 +192,19 @@ pub(crate) fn frozen_properties(n: &[f64; N_SPECIES], t_k: f64, p_pa: f64) -> Fr
             s_r += nj * (st.s_r - (nj / n_sum).ln() - ln_p);
         }
     }
+    frozen_from_sums(n_sum, cp_r, h_rt, s_r, t_k, p_pa)
+}
+
+/// The frozen properties per kg from the mixture's sums over its species (mol/kg): Σn, Σn cp/R,
+/// Σn h/(RT) and Σn s/R (mixing and pressure terms included), at (T, p).
+pub(crate) fn frozen_from_sums(
+    n_sum: f64,
+    cp_r: f64,
+    h_rt: f64,
+    s_r: f64,
+    t_k: f64,
+    p_pa: f64,
+) -> FrozenProperties {
     let cp = cp_r * R_UNIVERSAL_J_MOL_K;
     let h = h_rt * R_UNIVERSAL_J_MOL_K * t_k;
     let s = s_r * R_UNIVERSAL_J_MOL_K;

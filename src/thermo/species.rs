@@ -65,30 +65,14 @@ impl SpeciesData {
     /// check the range with [`SpeciesData::check_range`]).
     #[inline]
     pub fn standard(&self, t_k: f64) -> Standard {
-        let a = if t_k < self.t_mid_k {
-            &self.low
-        } else {
-            &self.high
-        };
-        let t = t_k;
-        let t2 = t * t;
-        let t3 = t2 * t;
-        let t4 = t3 * t;
-        Standard {
-            cp_r: a[0] + a[1] * t + a[2] * t2 + a[3] * t3 + a[4] * t4,
-            h_rt: a[0]
-                + a[1] * t / 2.0
-                + a[2] * t2 / 3.0
-                + a[3] * t3 / 4.0
-                + a[4] * t4 / 5.0
-                + a[5] / t,
-            s_r: a[0] * t.ln()
-                + a[1] * t
-                + a[2] * t2 / 2.0
-                + a[3] * t3 / 3.0
-                + a[4] * t4 / 4.0
-                + a[6],
-        }
+        nasa7(
+            if t_k < self.t_mid_k {
+                &self.low
+            } else {
+                &self.high
+            },
+            t_k,
+        )
     }
 
     /// Fails when `t_k` lies outside the fitted range (with [`RANGE_SLACK_K`] below it).
@@ -102,6 +86,26 @@ impl SpeciesData {
             });
         }
         Ok(())
+    }
+}
+
+/// The NASA 7-coefficient polynomials `a` at `t_k` (the forms in [`super::data`]). They are
+/// linear in `a`, so a mole-weighted sum of coefficient sets gives the mixture's sums.
+#[inline]
+pub fn nasa7(a: &[f64; 7], t_k: f64) -> Standard {
+    let t = t_k;
+    let t2 = t * t;
+    let t3 = t2 * t;
+    let t4 = t3 * t;
+    Standard {
+        cp_r: a[0] + a[1] * t + a[2] * t2 + a[3] * t3 + a[4] * t4,
+        h_rt: a[0]
+            + a[1] * t / 2.0
+            + a[2] * t2 / 3.0
+            + a[3] * t3 / 4.0
+            + a[4] * t4 / 5.0
+            + a[5] / t,
+        s_r: a[0] * t.ln() + a[1] * t + a[2] * t2 / 2.0 + a[3] * t3 / 3.0 + a[4] * t4 / 4.0 + a[6],
     }
 }
 

@@ -10,8 +10,8 @@
 use super::ArccError;
 use crate::constants::R_UNIVERSAL_J_MOL_K;
 use crate::thermo::data::{N_SPECIES, SPECIES};
-use crate::thermo::mixture::frozen_properties;
-use crate::thermo::species::P_REF_PA;
+use crate::thermo::mixture::{frozen_from_sums, frozen_properties};
+use crate::thermo::species::{nasa7, P_REF_PA};
 use crate::thermo::FrozenProperties;
 use serde::{Deserialize, Serialize};
 
@@ -146,36 +146,10 @@ impl Gas {
     /// Frozen properties at (T, p) (T clamped to the data's 60–6000 K).
     pub fn at(&self, t_k: f64, p_pa: f64) -> FrozenProperties {
         let t = t_k.clamp(T_MIN_K, T_MAX_K);
-        let a = if t < T_MID_K { &self.low } else { &self.high };
-        let (t2, t3, t4) = (t * t, t * t * t, t * t * t * t);
-        let cp_r = a[0] + a[1] * t + a[2] * t2 + a[3] * t3 + a[4] * t4;
-        let h_rt =
-            a[0] + a[1] * t / 2.0 + a[2] * t2 / 3.0 + a[3] * t3 / 4.0 + a[4] * t4 / 5.0 + a[5] / t;
+        let st = nasa7(if t < T_MID_K { &self.low } else { &self.high }, t);
         let ln_p = (p_pa / P_REF_PA).ln();
-        let s_r = a[0] * t.ln()
-            + a[1] * t
-            + a[2] * t2 / 2.0
-            + a[3] * t3 / 3.0
-            + a[4] * t4 / 4.0
-            + a[6]
-            + self.mixing_s_r
-            - self.n_sum * ln_p;
-        let r = R_UNIVERSAL_J_MOL_K;
-        let (cp, h, s) = (cp_r * r, h_rt * r * t, s_r * r);
-        let m = 1.0 / self.n_sum;
-        let gamma = cp / (cp - self.n_sum * r);
-        FrozenProperties {
-            temperature_k: t,
-            pressure_pa: p_pa,
-            molar_mass_kg_mol: m,
-            cp_j_kg_k: cp,
-            enthalpy_j_kg: h,
-            entropy_j_kg_k: s,
-            gibbs_j_kg: h - t * s,
-            gamma,
-            speed_of_sound_m_s: (gamma * r * t / m).sqrt(),
-            density_kg_m3: p_pa * m / (r * t),
-        }
+        let s_r = st.s_r + self.mixing_s_r - self.n_sum * ln_p;
+        frozen_from_sums(self.n_sum, st.cp_r, st.h_rt, s_r, t, p_pa)
     }
 
     /// The same properties summed species by species ([`crate::thermo::mixture`]): the
