@@ -107,7 +107,7 @@ impl Vehicle {
                     u,
                     self.pitch_rad,
                     v_m_s,
-                    self.mass_kg,
+                    self.mass_kg(),
                     p.runway_friction,
                 );
                 gf.along_n.hypot(gf.vertical_n + gf.normal_n.max(0.0))
@@ -137,7 +137,7 @@ impl Vehicle {
             ambient_temperature_k: air.temperature_k,
             ambient_density_kg_m3: air.density_kg_m3,
             speed_of_sound_m_s: air.speed_of_sound_m_s,
-            mass_kg: self.mass_kg,
+            mass_kg: self.mass_kg(),
             propellant_remaining_kg: self.tanks.total_kg(),
             lox_remaining_kg: self.tanks.lox_kg,
             lh2_remaining_kg: self.tanks.lh2_kg,
@@ -145,7 +145,7 @@ impl Vehicle {
             periapsis_altitude_m: el.periapsis_altitude_m,
             inclination_rad: el.inclination_rad,
             specific_energy_j_kg: el.specific_energy_j_kg,
-            load_factor: specific_force_n / (self.mass_kg * G0_M_S2),
+            load_factor: specific_force_n / (self.mass_kg() * G0_M_S2),
             position_eci_x_m: r.x,
             position_eci_y_m: r.y,
             position_eci_z_m: r.z,

@@ -43,9 +43,7 @@ pub struct Vehicle {
     pub pitch_rad: f64,
     /// Inertial pitch rate (rad/s).
     pub pitch_rate_rad_s: f64,
-    /// Mass (kg): the dry mass and what the tanks hold.
-    pub mass_kg: f64,
-    /// The propellant tanks.
+    /// The propellant tanks (the mass is the dry mass and what they hold, [`Vehicle::mass_kg`]).
     pub tanks: Tanks,
     /// Time of the state (s).
     pub time_s: f64,
@@ -104,7 +102,6 @@ impl Vehicle {
             mode,
             pitch_rad: pitch,
             pitch_rate_rad_s: 0.0,
-            mass_kg: params.dry_mass_kg + params.propellant_mass_kg,
             tanks: Tanks::full(
                 params.lox_mass_kg,
                 params.lh2_mass_kg,
@@ -114,6 +111,11 @@ impl Vehicle {
             heading_hint_rad: heading,
             last_inputs: VehicleInputs::default(),
         })
+    }
+
+    /// Mass (kg): the dry mass and what the tanks hold.
+    pub fn mass_kg(&self) -> f64 {
+        self.params.dry_mass_kg + self.tanks.total_kg()
     }
 
     /// True while rolling on the runway.
@@ -156,7 +158,6 @@ impl Vehicle {
                 Mode::Flight { .. } => frame = self.flight_substep(inputs, &draw, t, dt, frame)?,
             }
             self.tanks.advance(&draw, dt);
-            self.mass_kg = self.params.dry_mass_kg + self.tanks.total_kg();
         }
         self.time_s = time_s + step_s;
         Ok(())
@@ -190,7 +191,7 @@ impl Vehicle {
             v_m_s,
             self.pitch_rad,
             self.pitch_rate_rad_s,
-            self.mass_kg,
+            self.mass_kg(),
         ];
         let mut y = rk4(f, y0, dt);
         y[1] = y[1].max(0.0); // friction cannot drive the vehicle backwards
@@ -204,7 +205,6 @@ impl Vehicle {
         y[4] = y[4].max(p.dry_mass_kg);
         self.pitch_rad = y[2];
         self.pitch_rate_rad_s = y[3];
-        self.mass_kg = y[4];
         let gf = ground::forces(&runway, u, y[2], y[1], y[4], p.runway_friction);
         if gf.normal_n < 0.0 && y[1] > 0.0 {
             let (r, v) = runway.to_inertial(y[0], y[1], earth_angle_rad(t + dt));
@@ -259,7 +259,7 @@ impl Vehicle {
             v: v_m_s,
             theta: self.pitch_rad,
             q: self.pitch_rate_rad_s,
-            m: self.mass_kg,
+            m: self.mass_kg(),
         };
         let k1 = match start {
             Some(frame) => f_in(&frame, &y0),
@@ -268,12 +268,11 @@ impl Vehicle {
         let k2 = f(t + dt / 2.0, &y0.add(&k1, dt / 2.0));
         let k3 = f(t + dt / 2.0, &y0.add(&k2, dt / 2.0));
         let k4 = f(t + dt, &y0.add(&k3, dt));
-        let mut y = y0
+        let y = y0
             .add(&k1, dt / 6.0)
             .add(&k2, dt / 3.0)
             .add(&k3, dt / 3.0)
             .add(&k4, dt / 6.0);
-        y.m = y.m.max(p.dry_mass_kg);
         if !(y.r.norm() > 1.0e6 && y.r.iter().chain(y.v.iter()).all(|x| x.is_finite())) {
             return Err(DynamicsError::Domain(format!(
                 "position |r| = {} m at t = {} s",
@@ -285,7 +284,6 @@ impl Vehicle {
         self.heading_hint_rad = frame.heading_rad();
         self.pitch_rad = y.theta;
         self.pitch_rate_rad_s = y.q;
-        self.mass_kg = y.m;
         let below = frame.geodetic.altitude_m < p.launch_altitude_m;
         if below && frame.velocity_rel.dot(&frame.up) < 0.0 {
             self.touch_down(&frame);
