@@ -38,14 +38,9 @@ impl CoreModel for Mapping {
         } }
     }
 
-    fn build(p: &Vehicle, v: &Values, _: f64) -> Result<Aerodynamics, ModelError> {
-        let x = v.real(Vr::drag_scale);
-        arcc::validation::require(
-            "drag_scale",
-            x,
-            (0.1..=10.0).contains(&x),
-            "must be within 0.1..10",
-        )?;
+    fn build(p: &Vehicle, _: &Values, _: f64) -> Result<Aerodynamics, ModelError> {
+        // drag_scale is an FMU-level parameter; its range is the variable table's, which
+        // fmi2SetReal enforces.
         Ok(Aerodynamics::new(*p)?)
     }
 

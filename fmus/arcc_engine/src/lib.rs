@@ -39,14 +39,9 @@ impl CoreModel for Mapping {
         } }
     }
 
-    fn build(p: &ArccParams, v: &Values, _: f64) -> Result<(ArccEngine, Warm), ModelError> {
-        for (name, vr) in [
-            ("thrust_scale", Vr::thrust_scale),
-            ("isp_scale", Vr::isp_scale),
-        ] {
-            let x = v.real(vr);
-            arcc::validation::require(name, x, (0.5..=2.0).contains(&x), "must be within 0.5..2")?;
-        }
+    fn build(p: &ArccParams, _: &Values, _: f64) -> Result<(ArccEngine, Warm), ModelError> {
+        // The dispersion factors thrust_scale and isp_scale are FMU-level parameters; their
+        // range is the variable table's, which fmi2SetReal enforces.
         Ok((ArccEngine::new(*p)?, Warm::default()))
     }
 
