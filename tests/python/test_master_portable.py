@@ -85,28 +85,38 @@ def test_val_libcosim_applies_the_component_bindings_of_the_ascents(tmp_path, sy
         assert got[name][0] == value, name
 
 
+STEP_1_64_NS = 15_625_000  # 1/64 s: both clocks (ours n h, libcosim's ns / 1e9) give the same doubles
+
+
+def plain_jacobi_against_libcosim(tmp_path, system, stop_s, names):
+    """Our plain Jacobi and libcosim on examples/<system> (unchanged) over `stop_s` at 1/64 s;
+    asserts every compared output agrees to the issue's 1e-9 relative (measured: identical,
+    same binaries, same scheme, same communication points) and returns our results."""
+    d = ascent_copy(tmp_path, system)
+    out = tmp_path / "ours.csv"
+    run_arcc("run", d / "SystemStructure.ssd", "--algorithm", "plain-jacobi", "--step", "0.015625",
+             "--stop-time", stop_s, "--out", out)
+    ours = read_csv(out)
+    steps = int(round(stop_s * 64))
+    theirs = libcosim_run(d, STEP_1_64_NS, steps, names)
+    assert len(ours) == steps + 1
+    for n in names:
+        col = ours[n][1:]
+        scale = max(np.max(np.abs(col)), 1.0)
+        np.testing.assert_allclose(col, theirs[n], rtol=1e-9, atol=1e-9 * scale, err_msg=n)
+    return ours
+
+
 def test_val_plain_jacobi_matches_libcosim_on_the_ascent_bit_for_bit(tmp_path):
     """libcosim and our plain Jacobi mode fly the ascent's first 120 s identically. The step
     is 1/64 s, where libcosim's clock (integer nanoseconds, t = ns / 1e9) and ours
     (t = n h) give the same doubles; with 20 ms they differ in the last bit from step 35 on
     (35 * 0.02 != 700000000 / 1e9), and the closed loop grows that to 8.6e-6 relative by
     120 s (docs/master.md)."""
-    d = ascent_copy(tmp_path)
-    out = tmp_path / "ours.csv"
-    run_arcc("run", d / "SystemStructure.ssd", "--algorithm", "plain-jacobi", "--step", "0.015625",
-             "--stop-time", "120", "--out", out)
-    ours = read_csv(out)
     names = [f"vehicle_dynamics.{v}" for v in ("altitude_m", "speed_m_s", "mass_kg", "pitch_rad",
                                                "flight_path_angle_rad")]
     names += ["aerodynamics.lift_n", "engine.thrust_axial_n", "guidance.throttle"]
-    theirs = libcosim_run(d, 15_625_000, 7680, names)
-    assert len(ours) == 7681
-    for n in names:
-        col = ours[n][1:]
-        scale = max(np.max(np.abs(col)), 1.0)
-        # The issue's bound, 1e-9 relative; measured: identical (same binaries, same scheme,
-        # same communication points).
-        np.testing.assert_allclose(col, theirs[n], rtol=1e-9, atol=1e-9 * scale, err_msg=n)
+    ours = plain_jacobi_against_libcosim(tmp_path, "rocket_ascent", 120, names)
     # Not constants: by 120 s the vehicle is climbing through 19 km at over 1 km/s.
     assert ours["vehicle_dynamics.altitude_m"][-1] > 15e3
     assert ours["vehicle_dynamics.speed_m_s"][-1] > 900.0
@@ -116,21 +126,11 @@ def test_val_plain_jacobi_matches_libcosim_on_the_arcc_ascent_bit_for_bit(tmp_pa
     """The ARCC ascent (examples/master_ascent, unchanged) in libcosim against our plain Jacobi
     mode over its first 300 s (runway, ejector, ram, scram), at the 1/64 s step where both
     clocks give the same doubles: the issue's bound is 1e-9 relative; measured: identical."""
-    d = ascent_copy(tmp_path, "master_ascent")
-    out = tmp_path / "ours.csv"
-    run_arcc("run", d / "SystemStructure.ssd", "--algorithm", "plain-jacobi", "--step", "0.015625",
-             "--stop-time", "300", "--out", out)
-    ours = read_csv(out)
     names = [f"vehicle_dynamics.{v}" for v in ("altitude_m", "speed_m_s", "mass_kg", "pitch_rad",
                                                "lox_remaining_kg", "lh2_remaining_kg")]
     names += ["aerodynamics.lift_n", "engine.thrust_axial_n", "engine.air_flow_kg_s",
               "guidance.throttle"]
-    theirs = libcosim_run(d, 15_625_000, 19200, names)
-    assert len(ours) == 19201
-    for n in names:
-        col = ours[n][1:]
-        scale = max(np.max(np.abs(col)), 1.0)
-        np.testing.assert_allclose(col, theirs[n], rtol=1e-9, atol=1e-9 * scale, err_msg=n)
+    ours = plain_jacobi_against_libcosim(tmp_path, "master_ascent", 300, names)
     # Not constants: the engine passes its ejector, ram and scram phases on the way to Mach 8+.
     assert set(np.unique(ours["engine.operating_phase"])) >= {0, 1, 2}
     assert ours["vehicle_dynamics.mach"][-1] > 8.0
