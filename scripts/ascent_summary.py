@@ -145,16 +145,19 @@ def polyline(points, sx, sy, colour, width=1.5, dash=""):
             f'points="{d}"/>')
 
 
-def panel(x0, y0, w, h, xr, yr, xlabel, ylabel, title):
+def panel(x0, y0, w, h, xr, yr, xlabel, ylabel, title, digits=4):
+    """A framed panel at (x0, y0), w x h px, over ranges xr and yr: its SVG elements (frame,
+    title, axis labels, six ticks a side to `digits` significant digits) and the two scale
+    functions from data to px."""
     sx = lambda x: x0 + (x - xr[0]) / (xr[1] - xr[0]) * w
     sy = lambda y: y0 + h - (y - yr[0]) / (yr[1] - yr[0]) * h
     out = [f'<rect x="{x0}" y="{y0}" width="{w}" height="{h}" fill="none" stroke="#444"/>',
            f'<text x="{x0 + w / 2}" y="{y0 - 8}" text-anchor="middle" font-size="14">{title}</text>',
            f'<text x="{x0 + w / 2}" y="{y0 + h + 34}" text-anchor="middle" font-size="12">{xlabel}</text>',
-           f'<text x="{x0 - 42}" y="{y0 + h / 2}" text-anchor="middle" font-size="12" '
-           f'transform="rotate(-90 {x0 - 42} {y0 + h / 2})">{ylabel}</text>']
+           f'<text x="{x0 - 42 - 8 * (digits - 4)}" y="{y0 + h / 2}" text-anchor="middle" font-size="12" '
+           f'transform="rotate(-90 {x0 - 42 - 8 * (digits - 4)} {y0 + h / 2})">{ylabel}</text>']
     def tick(v, span):
-        return f"{0.0 if abs(v) < 1e-6 * span else v:.4g}"
+        return f"{0.0 if abs(v) < 1e-6 * span else v:.{digits}g}"
 
     for i in range(6):
         xv = xr[0] + i * (xr[1] - xr[0]) / 5

@@ -12,6 +12,8 @@ Standard library only.
 import csv
 import sys
 
+from ascent_summary import panel  # the scripts' one SVG panel (this file's directory is on sys.path)
+
 # The lowest altitude under J2 is the periapsis the guidance targets (issue 11); the
 # osculating one is the fallback for summaries that lack it.
 PE_J2, PE, AP = ("vehicle_dynamics.j2_periapsis_altitude_m", "vehicle_dynamics.periapsis_altitude_m",
@@ -33,7 +35,7 @@ def main():
         pts.append((pe, ap, inside))
         if not inside:
             bad.append((r.get("run", "?"), pe, ap, reason))
-    w, h, m = 420, 360, 70
+    w, h, m = 420, 360, 80
     width = 2 * (w + 2 * m)
     s = [f'<svg xmlns="http://www.w3.org/2000/svg" width="{width}" height="{h + 2 * m}" font-family="sans-serif">',
          f'<rect width="{width}" height="{h + 2 * m}" fill="white"/>',
@@ -45,21 +47,16 @@ def main():
     pad_y = max(0.01, 0.15 * (max(aps) - min(aps)))
     views = [((90.0, 110.0, 370.0, 430.0), "the requirement"),
              ((min(pes) - pad_x, max(pes) + pad_x, min(aps) - pad_y, max(aps) + pad_y), "zoomed to the runs")]
+    xlabel = f'{"lowest altitude under J2" if pe_col == PE_J2 else "periapsis altitude"} (km)'
     for v, ((x0, x1, y0, y1), label) in enumerate(views):
-        ox = v * (w + 2 * m)
-        sx = lambda x, x0=x0, x1=x1, ox=ox: ox + m + (min(max(x, x0), x1) - x0) / (x1 - x0) * w
-        sy = lambda y, y0=y0, y1=y1: m + h - (min(max(y, y0), y1) - y0) / (y1 - y0) * h
-        s.append(f'<text x="{ox + m + w / 2}" y="{m - 10}" text-anchor="middle" font-size="12">{label}</text>')
-        s.append(f'<rect x="{ox + m}" y="{m}" width="{w}" height="{h}" fill="none" stroke="#444"/>')
+        out, fx, fy = panel(v * (w + 2 * m) + m, m, w, h, (x0, x1), (y0, y1), xlabel,
+                            "apoapsis altitude (km)", label, digits=6)
+        # Points and the box beyond a view's ranges sit on its edge.
+        sx = lambda x, x0=x0, x1=x1, fx=fx: fx(min(max(x, x0), x1))
+        sy = lambda y, y0=y0, y1=y1, fy=fy: fy(min(max(y, y0), y1))
+        s += out
         s.append(f'<rect x="{sx(95):.1f}" y="{sy(415):.1f}" width="{sx(105) - sx(95):.1f}" height="{sy(385) - sy(415):.1f}" '
                  f'fill="#e8f3e8" stroke="#4a4" stroke-dasharray="4,3"/>')
-        for i in range(5):
-            xv, yv = x0 + i * (x1 - x0) / 4, y0 + i * (y1 - y0) / 4
-            s.append(f'<text x="{sx(xv):.1f}" y="{m + h + 18}" text-anchor="middle" font-size="11">{xv:.4g}</text>')
-            s.append(f'<text x="{ox + m - 6}" y="{sy(yv) + 4:.1f}" text-anchor="end" font-size="11">{yv:.6g}</text>')
-        s.append(f'<text x="{ox + m + w / 2}" y="{m + h + 40}" text-anchor="middle" font-size="12">{"lowest altitude under J2" if pe_col == PE_J2 else "periapsis altitude"} (km)</text>')
-        s.append(f'<text x="{ox + 4}" y="{m + h / 2}" text-anchor="middle" font-size="12" '
-                 f'transform="rotate(-90 {ox + 4} {m + h / 2})">apoapsis altitude (km)</text>')
         for pe, ap, inside in pts:
             colour = "#36c" if inside else "#c33"
             s.append(f'<circle cx="{sx(pe):.1f}" cy="{sy(ap):.1f}" r="3.5" fill="{colour}" fill-opacity="0.7"/>')
