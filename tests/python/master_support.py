@@ -154,3 +154,20 @@ def run_arcc(*args, env=None, check=True):
     if check and p.returncode != 0:
         pytest.fail(f"arcc {' '.join(map(str, args))} failed:\n{p.stderr}")
     return p
+
+
+def bound_parameters(ssd: pathlib.Path) -> dict:
+    """Every parameter the .ssd binds on its components (component-level .ssv files):
+    {"guidance.transition_mach": 4.0}. Real values as floats, others as text."""
+    import xml.etree.ElementTree as ET
+
+    ns_ssd = "{http://ssp-standard.org/SSP1/SystemStructureDescription}"
+    ns_ssv = "{http://ssp-standard.org/SSP1/SystemStructureParameterValues}"
+    out = {}
+    for c in ET.parse(ssd).iter(f"{ns_ssd}Component"):
+        for b in c.iter(f"{ns_ssd}ParameterBinding"):
+            for p in ET.parse(ssd.parent / b.get("source")).iter(f"{ns_ssv}Parameter"):
+                (val,) = [e for e in p if e.get("value") is not None]
+                value = float(val.get("value")) if val.tag.endswith("Real") else val.get("value")
+                out[f"{c.get('name')}.{p.get('name')}"] = value
+    return out

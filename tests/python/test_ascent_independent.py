@@ -21,13 +21,12 @@ from fmpy.fmi2 import FMU2Slave
 from fmpy.util import read_csv
 
 from conftest import ROOT
-from master_support import run_arcc
+from master_support import bound_parameters, run_arcc
 
 SSD = ROOT / "examples" / "master_ascent" / "SystemStructure.ssd"
 H = 0.02
 STOP = 300.0
-NS = {"ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
-      "ssv": "http://ssp-standard.org/SSP1/SystemStructureParameterValues"}
+NS = {"ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription"}
 
 
 class Slave:
@@ -95,14 +94,7 @@ def independent_run():
     for c in tree.iter(f"{{{NS['ssd']}}}Connection"):
         dst = comps[c.get("endElement")]
         dst.inputs.append((dst.vars[c.get("endConnector")], c.get("startElement"), c.get("startConnector")))
-    params = {}
-    for c in tree.iter(f"{{{NS['ssd']}}}Component"):  # component-level bindings
-        for b in c.iter(f"{{{NS['ssd']}}}ParameterBinding"):
-            ssv = ET.parse(SSD.parent / b.get("source"))
-            for p in ssv.iter(f"{{{NS['ssv']}}}Parameter"):
-                (val,) = [e for e in p if e.get("value") is not None]
-                value = float(val.get("value")) if val.tag.endswith("Real") else val.get("value")
-                params[f"{c.get('name')}.{p.get('name')}"] = value
+    params = bound_parameters(SSD)
     gs, prop = check_orders()
     position = {c: k for k, c in enumerate(gs)}
     # Stale after a sweep: a feedthrough component fed by one stepped after it.

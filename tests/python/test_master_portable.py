@@ -20,7 +20,7 @@ import pytest
 from fmpy.util import read_csv
 
 from conftest import FMU_DIR, ROOT
-from master_support import master_fmu, run_arcc, write_ssd
+from master_support import bound_parameters, master_fmu, run_arcc, write_ssd
 
 EXAMPLES = ROOT / "examples"
 
@@ -38,17 +38,6 @@ def ascent_copy(tmp_path: pathlib.Path, system: str = "rocket_ascent") -> pathli
         dest.parent.mkdir(parents=True, exist_ok=True)
         shutil.copy(FMU_DIR / pathlib.Path(src).name, dest)
     return d
-
-
-def bound_parameters(d: pathlib.Path) -> dict:
-    """Every parameter of the component-level .ssv files: {"guidance.transition_mach": 4.0}."""
-    out = {}
-    text = (d / "SystemStructure.ssd").read_text()
-    for comp, ssv in re.findall(r'<ssd:Component name="(\w+)"[^>]*>\s*(?:<ssd:Connectors>.*?</ssd:Connectors>\s*)?'
-                                r'<ssd:ParameterBindings>\s*<ssd:ParameterBinding source="([^"]+)"', text, re.S):
-        for name, value in re.findall(r'<ssv:Parameter name="(\w+)"><ssv:Real value="([^"]+)"', (d / ssv).read_text()):
-            out[f"{comp}.{name}"] = float(value)
-    return out
 
 
 def libcosim_run(d: pathlib.Path, step_ns: int, steps: int, names):
@@ -78,7 +67,7 @@ def test_val_libcosim_applies_the_component_bindings_of_the_ascents(tmp_path, sy
     """Every parameter of the ascent's .ssv files reaches the FMUs in libcosim (read back
     after the first step); transition_mach is 4 there, 6 without the binding."""
     d = ascent_copy(tmp_path, system)
-    params = bound_parameters(d)
+    params = bound_parameters(d / "SystemStructure.ssd")
     assert len(params) == count and params["guidance.transition_mach"] == 4.0
     got = libcosim_run(d, 20_000_000, 1, list(params))
     for name, value in params.items():
