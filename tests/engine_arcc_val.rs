@@ -23,11 +23,11 @@ fn inputs(mach: f64, p_pa: f64, t_k: f64) -> ArccInputs {
 /// comes from the normal-Mach relation (NACA 1135 eq. 128 with M∞ sin σ) and V1/V∞ from the
 /// conserved tangential speed (eq. 145), σ from the θ–β–M relation (eq. 139) solved by
 /// bisection in this test. Tolerance 1e-9: both sides are closed forms; the engine's σ is
-/// solved to 1e-12 and its ρ1 comes from the same γ = 1.4.
+/// solved to 1e-12 and its ρ1 comes from the same γ, the free stream's own (1.401 at 220 K).
 #[test]
 fn val_capture_eq_2_3_4_is_oblique_shock_continuity() {
     let p = ArccParams::DEFAULT;
-    let g = 1.4_f64;
+    let g = inlet::air().at(220.0, 2000.0).gamma;
     for &(mach, alpha_deg) in &[(3.0, 0.0), (6.0, 2.0), (10.0, 4.0), (12.0, -2.0)] {
         let fs = inlet::FreeStream {
             mach,
@@ -334,5 +334,25 @@ fn val_isp_between_the_rockets_and_the_ideal_ramjet() {
                 o.specific_impulse_s
             );
         }
+    }
+}
+
+/// The ram phase closes on the burner's thermal choke, where the exit's two roots move as the
+/// square root of the choking margin. Evaluated again and again from its own warm state (as
+/// the FMU does during initialization and along a step), the engine must give the same thrust:
+/// 1e-10 relative, the closure's tolerance. Before the exit snapped to the sonic point, the
+/// third evaluation here moved the thrust by 1.3e-6.
+#[test]
+fn regress_warm_evaluations_agree_at_the_thermal_choke() {
+    let atm = arcc::atmosphere::ussa1976(17_700.0).unwrap();
+    let engine = ArccEngine::new(ArccParams::DEFAULT).unwrap();
+    let x = inputs(3.0, atm.pressure_pa, atm.temperature_k);
+    let mut warm = Warm::default();
+    let first = engine.evaluate(&x, &mut warm).unwrap();
+    assert_eq!(first.operating_phase, OperatingPhase::Ram);
+    for k in 1..8 {
+        let again = engine.evaluate(&x, &mut warm).unwrap();
+        let rel = (again.thrust_axial_n / first.thrust_axial_n - 1.0).abs();
+        assert!(rel < 1e-10, "evaluation {k}: thrust moved by {rel:e}");
     }
 }

@@ -20,6 +20,7 @@ pub mod friction;
 pub mod hypersonic;
 pub mod jet;
 pub mod model;
+pub mod panels;
 pub mod subsonic;
 pub mod supersonic;
 pub mod vehicle;

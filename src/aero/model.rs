@@ -11,6 +11,7 @@
 //! blended over `4 ≤ M ≤ 6`. Lift and drag are `CL = CN cos α − CA sin α`,
 //! `CD = CN sin α + CA cos α`.
 
+use super::panels::nozzle_open;
 use super::vehicle::{Planform, Vehicle};
 use super::{friction, hypersonic, jet, ramp_c1, smoothstep, subsonic, supersonic};
 use super::{AeroError, FlightCondition};
@@ -134,8 +135,8 @@ impl Part {
 /// A vehicle ready for evaluation.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Aerodynamics {
-    vehicle: Vehicle,
-    planform: Planform,
+    pub(super) vehicle: Vehicle,
+    pub(super) planform: Planform,
 }
 
 impl Aerodynamics {
@@ -160,7 +161,7 @@ impl Aerodynamics {
 
     /// Moment arm (x − x_cg)/l of a station.
     #[inline]
-    fn arm(&self, x_m: f64) -> f64 {
+    pub(super) fn arm(&self, x_m: f64) -> f64 {
         (x_m - self.vehicle.cg_m) / self.vehicle.reference_length_m
     }
 
@@ -206,45 +207,20 @@ impl Aerodynamics {
         self.linear_part(cn_wing, cn_e, ca_wave, cn_wing + slope_e * d, d)
     }
 
-    /// Hypersonic panels (exact oblique shock / Prandtl–Meyer), at `mach > 1`. The upper
-    /// surface carries the body's thickness as a ridge, its forward half inclined +δ_t and
-    /// its aft half −δ_t to the upper face ([`Planform::thickness_angle_rad`]), so that the
-    /// panels' zero-lift thickness drag at M 4 equals linear theory's there.
-    fn hypersonic(&self, mach: f64, a: f64, d: f64) -> Part {
-        let p = &self.planform;
-        let v = &self.vehicle;
-        let cp = |theta: f64| hypersonic::panel_cp(theta, mach);
-        let (fr, fn_) = (v.ramp_area_fraction, v.nozzle_area_fraction);
-        let ff = 1.0 - fr - fn_;
-        let cp_ramp = cp(a + v.ramp_angle_rad);
-        let cp_flat = cp(a);
-        let cp_nozzle = cp(a - v.nozzle_ramp_angle_rad);
-        let cp_upper = cp(-a);
-        let dt = p.thickness_angle_rad;
-        let (cp_ridge_fwd, cp_ridge_aft) = (cp(-a + dt), cp(-a - dt));
-        let n_upper = 0.5 * (cp_ridge_fwd + cp_ridge_aft);
-        let ca_thickness = 0.5 * (cp_ridge_fwd - cp_ridge_aft) * dt.tan();
-        let n_ramp = fr * cp_ramp;
-        let n_flat = ff * cp_flat;
-        let n_nozzle = fn_ * cp_nozzle;
-        let flap_load = cp(a + d) - cp(-a - d);
-        let n_elevon = p.elevon_fraction * (flap_load - (cp_flat - cp_upper));
+    /// The hypersonic panels summed.
+    fn hypersonic(&self, mach: f64, a: f64, d: f64, nozzle_open: f64) -> Part {
+        let loads = self.panels(mach, a, d, nozzle_open);
+        let (cn, ca, cm) = loads.total();
         Part {
-            cn: n_ramp + n_flat + n_nozzle - n_upper + n_elevon,
-            ca: n_ramp * v.ramp_angle_rad.tan() - n_nozzle * v.nozzle_ramp_angle_rad.tan()
-                + p.elevon_fraction * flap_load * d.sin()
-                + ca_thickness,
-            cm: -(n_ramp * self.arm(p.ramp_centroid_m)
-                + n_flat * self.arm(p.flat_centroid_m)
-                + n_nozzle * self.arm(p.nozzle_centroid_m)
-                - n_upper * self.arm(p.centroid_m)
-                + n_elevon * self.arm(p.elevon_centroid_m)),
-            ch: -0.5 * flap_load,
+            cn,
+            ca,
+            cm,
+            ch: loads.ch_elevon,
         }
     }
 
     /// The pressure forces with their regime blends.
-    fn pressure(&self, mach: f64, a: f64, d: f64) -> Part {
+    fn pressure(&self, mach: f64, a: f64, d: f64, nozzle_open: f64) -> Part {
         if mach <= TRANSONIC_START_MACH {
             self.subsonic(mach, a, d)
         } else if mach < SUPERSONIC_START_MACH {
@@ -259,9 +235,13 @@ impl Aerodynamics {
                 (mach - HYPERSONIC_START_MACH) / (HYPERSONIC_FULL_MACH - HYPERSONIC_START_MACH),
                 HYPERSONIC_RAMP_END_FRACTION,
             );
-            Part::lerp(self.supersonic(mach, a, d), self.hypersonic(mach, a, d), w)
+            Part::lerp(
+                self.supersonic(mach, a, d),
+                self.hypersonic(mach, a, d, nozzle_open),
+                w,
+            )
         } else {
-            self.hypersonic(mach, a, d)
+            self.hypersonic(mach, a, d, nozzle_open)
         }
     }
 
@@ -304,7 +284,7 @@ impl Aerodynamics {
         let v = &self.vehicle;
         let p = &self.planform;
         let (m, a, d) = (c.mach, c.alpha_rad, c.elevon_rad);
-        let pr = self.pressure(m, a, d);
+        let pr = self.pressure(m, a, d, nozzle_open(c));
         let jet = self.jet(c);
         let te = c.ambient_temperature_k;
         let tw = friction::wall_temperature_k(te, m, v.wall_temperature_max_k);

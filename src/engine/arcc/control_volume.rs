@@ -33,6 +33,10 @@ pub struct ExitWarm {
 /// needed only to split the two branches.
 const SONIC_REL_TOL: f64 = 1e-9;
 
+/// Choking margin below which the burner exit is taken to be the sonic point (module
+/// [`equilibrium_exit`]): the roots there are √margin from it, 1e-4 of the speed at 1e-8.
+const SONIC_SNAP_MARGIN: f64 = 1e-8;
+
 /// A solved segment exit.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Exit {
@@ -200,8 +204,12 @@ pub fn equilibrium_exit(
         None => crate::numerics::brent(|v| flux(v, warm), lo, hi, tol, 200),
     };
     let v = match found {
+        // A closure that asks for choking (the ram phase) lands within its tolerance of the
+        // sonic point, where the two roots move as the square root of the margin: 1e-9 of
+        // total pressure moved the exit speed by 3e-5 and the thrust by 1.3e-6. Below
+        // `SONIC_SNAP_MARGIN` the exit is the sonic point itself.
+        _ if margin < SONIC_SNAP_MARGIN => v_s,
         Ok(root) => root.x,
-        Err(crate::numerics::RootError::NotBracketed { .. }) if margin < 1e-9 => v_s,
         Err(e) => return Err(e.into()),
     };
     hints.exit_speed_m_s = Some(v);

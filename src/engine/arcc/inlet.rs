@@ -4,8 +4,8 @@
 //!   duct swallows what the cycle asks (A∞ ≈ A1 at low speed, A∞ < A1 with spillage), up to
 //!   its own choking.
 //! - Supersonic flight, inlet started: the weak oblique shock of the forebody ramp at δb + α
-//!   ([`crate::gasdynamics::oblique_shock`], NACA 1135 eqs. 148–150, γ = 1.4 ahead of the
-//!   shock) gives the state at station 1. The captured air is eq. 2.3.4,
+//!   ([`crate::gasdynamics::oblique_shock`], NACA 1135 eqs. 148–150, with the free stream's
+//!   own γ ahead of the shock) gives the state at station 1. The captured air is eq. 2.3.4,
 //!   ṁ1 = ρ∞V∞A1 sin σ / sin(σ − δ) (all of A1 behind the shock, the shock on or ahead of the
 //!   lip), capped by the free-stream tube the lip can see, ρ∞V∞·b·(L sin δ + h cos δ) (shock
 //!   inside the lip). The speed behind the shock keeps its tangential component:
@@ -15,7 +15,6 @@
 
 use super::gas::{Flow, Gas};
 use super::{ArccError, ArccParams};
-use crate::constants::GAMMA_AIR;
 use crate::gasdynamics::{normal_shock, oblique_shock, GasdynError, ShockBranch};
 use serde::Serialize;
 
@@ -73,7 +72,10 @@ pub fn air() -> Gas {
 
 /// The inlet at `fs` for the geometry `p`.
 pub fn inlet(p: &ArccParams, fs: &FreeStream, air: Gas) -> Result<InletState, ArccError> {
-    let a = air.at(fs.t_k, fs.p_pa).speed_of_sound_m_s;
+    // The shocks take the free stream's own ratio of specific heats (1.401 at 220 K), so that
+    // they conserve momentum exactly with its speed of sound (tests/underbody_balance_val.rs).
+    let props = air.at(fs.t_k, fs.p_pa);
+    let (a, g) = (props.speed_of_sound_m_s, props.gamma);
     let free = Flow {
         gas: air,
         t_k: fs.t_k,
@@ -87,8 +89,8 @@ pub fn inlet(p: &ArccParams, fs: &FreeStream, air: Gas) -> Result<InletState, Ar
     let (t0, p0) = free.stagnation().unwrap_or_else(|_| {
         let m = fs.mach;
         (
-            fs.t_k * crate::gasdynamics::isentropic::t0_t(m, GAMMA_AIR),
-            fs.p_pa * crate::gasdynamics::isentropic::p0_p(m, GAMMA_AIR),
+            fs.t_k * crate::gasdynamics::isentropic::t0_t(m, g),
+            fs.p_pa * crate::gasdynamics::isentropic::p0_p(m, g),
         )
     });
     let rho_v = free.props().density_kg_m3 * free.v_m_s;
@@ -104,9 +106,9 @@ pub fn inlet(p: &ArccParams, fs: &FreeStream, air: Gas) -> Result<InletState, Ar
             capture_max_kg_s: f64::INFINITY,
         });
     }
-    let pitot = normal_shock(fs.mach, GAMMA_AIR).map_err(ArccError::from)?;
+    let pitot = normal_shock(fs.mach, g).map_err(ArccError::from)?;
     let p0_unstarted = p0 * pitot.p02_p01 * p.inlet_subsonic_recovery;
-    let started = match oblique_shock(fs.mach, delta, GAMMA_AIR, ShockBranch::Weak) {
+    let started = match oblique_shock(fs.mach, delta, g, ShockBranch::Weak) {
         Ok(s) => {
             let sigma = s.beta_rad;
             let v1 = free.v_m_s * sigma.cos() / (sigma - delta).cos();

@@ -253,8 +253,15 @@ impl ArccEngine {
         let nz = nozzle::expand(p, &c.duct.burned_5, choked, p_inf)?;
         let s1 = &c.duct.air_1;
         let a1 = p.duct_area_m2();
-        let thrust = (nz.exit.impulse_n(nz.exit_area_m2) - p_inf * nz.exit_area_m2)
-            - (s1.impulse_n(a1) - p_inf * a1);
+        // Station 1 is at the end of the forebody ramp: the captured air arrives along the
+        // ramp, δb to the duct's axis, and the shoulder turns it into the axis. Its stream
+        // thrust counts along its own direction (docs/interfaces.md, force bookkeeping).
+        let (sin_b, cos_b) = p.ramp_angle_rad.sin_cos();
+        let i1_gauge = s1.impulse_n(a1) - p_inf * a1;
+        let thrust =
+            (nz.exit.impulse_n(nz.exit_area_m2) - p_inf * nz.exit_area_m2) - i1_gauge * cos_b;
+        let turning_normal = -i1_gauge * sin_b;
+        let turning_moment = -turning_normal * p.station_1_aft_of_cg_m();
         let lox = prim.mass_flow_kg_s * x.mixture_ratio / (1.0 + x.mixture_ratio);
         let lh2 = prim.mass_flow_kg_s / (1.0 + x.mixture_ratio)
             + c.duct.duct_fuel_kg_s
@@ -277,8 +284,8 @@ impl ArccEngine {
         ];
         Ok(ArccOutputs {
             thrust_axial_n: thrust,
-            thrust_normal_n: nz.ramp_normal_n,
-            thrust_moment_nm: thrust * p.thrust_offset_m + nz.ramp_moment_nm,
+            thrust_normal_n: nz.ramp_normal_n + turning_normal,
+            thrust_moment_nm: thrust * p.thrust_offset_m + nz.ramp_moment_nm + turning_moment,
             propellant_flow_kg_s: propellant,
             lox_flow_kg_s: lox,
             lh2_flow_kg_s: lh2,
@@ -302,6 +309,8 @@ impl ArccEngine {
             strut_drag_n: c.duct.strut_drag_n,
             wall_friction_n: c.duct.friction_n,
             ramp_axial_n: nz.ramp_axial_n,
+            ramp_normal_n: nz.ramp_normal_n,
+            inlet_turning_normal_n: turning_normal,
             capture_eq_2_3_4_kg_s: inl.started.map_or(0.0, |s| s.capture_eq_2_3_4_kg_s),
             stations,
         })

@@ -102,6 +102,12 @@ pub struct ArccOutputs {
     pub wall_friction_n: f64,
     /// The external ramp's axial pressure force (N), in the thrust.
     pub ramp_axial_n: f64,
+    /// The external ramp's normal pressure force (N, up), in `thrust_normal_n`.
+    pub ramp_normal_n: f64,
+    /// The normal force of turning the captured air from the forebody ramp's direction into
+    /// the duct's axis at station 1 (N, up; negative: the shoulder pushes the air up), in
+    /// `thrust_normal_n`. Its axial part is in the thrust.
+    pub inlet_turning_normal_n: f64,
     /// The capture of eq. 2.3.4 before the lip's cap (kg/s; 0 when not started).
     pub capture_eq_2_3_4_kg_s: f64,
     /// Stations 1, 2 (air, rocket), 3 (air, rocket), 4, 5, e.
@@ -118,6 +124,8 @@ impl ArccOutputs {
         self.thrust_normal_n *= thrust_scale;
         self.thrust_moment_nm *= thrust_scale;
         self.ramp_axial_n *= thrust_scale;
+        self.ramp_normal_n *= thrust_scale;
+        self.inlet_turning_normal_n *= thrust_scale;
         self.specific_thrust_air_n_s_kg *= thrust_scale;
         self.thrust_augmentation *= thrust_scale;
         self.propellant_flow_kg_s *= flow;
@@ -152,6 +160,8 @@ impl ArccOutputs {
             strut_drag_n: 0.0,
             wall_friction_n: 0.0,
             ramp_axial_n: 0.0,
+            ramp_normal_n: 0.0,
+            inlet_turning_normal_n: 0.0,
             capture_eq_2_3_4_kg_s: 0.0,
             stations: Default::default(),
         }

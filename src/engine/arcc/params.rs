@@ -126,6 +126,13 @@ impl ArccParams {
             + self.capture_width_m * self.nozzle_ramp_length_m * self.nozzle_ramp_angle_rad.tan()
     }
 
+    /// Station 1 (the lip and strut heads) aft of the c.g. (m, negative ahead of it): the
+    /// ramp's start less the mixing and combustor lengths (the struts' own length is not a
+    /// parameter and is taken as zero).
+    pub fn station_1_aft_of_cg_m(&self) -> f64 {
+        self.nozzle_ramp_start_aft_of_cg_m - self.mixing_length_m - self.combustor_length_m
+    }
+
     /// Hydraulic diameter of the duct, 4A/perimeter (m).
     pub fn hydraulic_diameter_m(&self) -> f64 {
         2.0 * self.capture_width_m * self.capture_height_m
