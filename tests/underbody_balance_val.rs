@@ -21,8 +21,8 @@
 //! Nothing here uses the walls' pressures: only the free stream, the capture ṁ, the exit state
 //! e, and the ramp shock (σ and p1 solved in this test from the θ–β–M relation, NACA 1135 eqs.
 //! 128 and 139). The same walls as the two FMUs count them: the engine's `thrust_axial_n` (the
-//! walls from station 1 to e, the shoulder's turning included) plus the aerodynamics' ramp
-//! pressure on the tube's ramp (its panel pressure on the area b L) plus whatever the
+//! walls from station 1 to e, the shoulder's turning included) plus the forebody ramp's
+//! pressure on the tube's ramp (b L, which is the aerodynamics' ramp band) plus whatever the
 //! aerodynamics counts on the nozzle band that the jet covers. The two must agree. Both fail
 //! if a surface is counted twice or not at all: the aerodynamics' free-stream pressure on the
 //! jet-covered nozzle band, counted by both before 2026-12-15, is 0.4–1.2 % of the thrust (25–80
@@ -65,9 +65,11 @@ struct Balance {
     /// solved here (N).
     t_fmus: f64,
     n_fmus: f64,
-    /// The same with the aerodynamics' own ramp pressure (N).
+    /// The same with the aerodynamics' own force on its ramp band (N), and the ramp force at p1.
     t_fmus_aero_ramp: f64,
     n_fmus_aero_ramp: f64,
+    t_ramp: f64,
+    n_ramp: f64,
     /// The ramp pressure behind the shock solved here and the aerodynamics' (Pa).
     p1_pa: f64,
     p_ramp_aero_pa: f64,
@@ -158,7 +160,8 @@ fn balance(mach: f64, q_pa: f64, alpha_deg: f64) -> Balance {
         )
     };
     let (t_ramp, n_ramp) = ramp(p1);
-    let (t_ramp_aero, n_ramp_aero) = ramp(p_ramp);
+    // The aerodynamics' own force on its ramp band (the same surface: the band is the inlet ramp).
+    let (t_ramp_aero, n_ramp_aero) = (-powered.ramp.ca * qs, powered.ramp.cn * qs);
     let nozzle_axial = |loads: &arcc::aero::panels::PanelLoads| -loads.nozzle.ca * qs;
     let s1 = &out.stations[0];
     let i1 = s1.mass_flow_kg_s * s1.v_m_s + (s1.p_pa - p_inf) * s1.area_m2;
@@ -170,6 +173,8 @@ fn balance(mach: f64, q_pa: f64, alpha_deg: f64) -> Balance {
         n_fmus: out.inlet_turning_normal_n + n_ramp,
         t_fmus_aero_ramp: out.thrust_axial_n + t_ramp_aero + nozzle_axial(&powered),
         n_fmus_aero_ramp: out.inlet_turning_normal_n + n_ramp_aero,
+        t_ramp,
+        n_ramp,
         p1_pa: p1,
         p_ramp_aero_pa: p_ramp,
         nozzle_axial_with_jet: nozzle_axial(&powered),
@@ -189,7 +194,8 @@ fn balance(mach: f64, q_pa: f64, alpha_deg: f64) -> Balance {
 /// and the test checks that too. The aerodynamics' own ramp pressure is that of a calorically
 /// perfect γ = 1.4 air, the engine's that of the frozen NASA-polynomial air (γ 1.4005–1.4015
 /// at 220–230 K, and its speed of sound from it): they agree within 0.5 % (the bound; 0.32 %
-/// to 0.37 % measured at M 6–10), and the FMUs' sum is reported with it.
+/// to 0.37 % measured at M 6–10). So the two FMUs' own forces, the aerodynamics' on its whole
+/// ramp band (which is the tube's ramp), meet the balance within 0.5 % of the ramp's force.
 #[test]
 fn val_no_force_counted_twice_around_the_underbody() {
     for &(mach, q_pa, alpha_deg) in &[(6.0, 50e3, 3.0), (8.0, 50e3, 2.0), (10.0, 40e3, 4.0)] {
@@ -236,6 +242,20 @@ fn val_no_force_counted_twice_around_the_underbody() {
             r.n_fmus_aero_ramp - r.n_cv
         );
         assert!(dp.abs() < 5e-3, "M {mach}: ramp pressure {dp:e}");
+        // The band and the tube's ramp are one surface (to the four digits of the fraction).
+        assert!(
+            (r.ramp_band_m2 / r.tube_ramp_m2 - 1.0).abs() < 1e-4,
+            "M {mach}"
+        );
+        let near = |fmus: f64, cv: f64, ramp: f64| (fmus - cv).abs() < 5e-3 * ramp.abs();
+        assert!(
+            near(r.t_fmus_aero_ramp, r.t_cv, r.t_ramp),
+            "M {mach}: axial"
+        );
+        assert!(
+            near(r.n_fmus_aero_ramp, r.n_cv, r.n_ramp),
+            "M {mach}: normal"
+        );
     }
 }
 

@@ -51,9 +51,9 @@
     <Float64 name="base_area_m2" valueReference="23" description="Base area" causality="parameter" variability="fixed" initial="exact" unit="m2" min="0" start="15"/>
     <Float64 name="nose_radius_m" valueReference="24" description="Nose-cap radius" causality="parameter" variability="fixed" initial="exact" unit="m" min="0" start="0.5"/>
     <Float64 name="ramp_angle_rad" valueReference="25" description="Forebody (inlet) compression-ramp angle" causality="parameter" variability="fixed" initial="exact" unit="rad" min="0" max="0.6" start="0.10471975511965977"/>
-    <Float64 name="ramp_area_fraction" valueReference="26" description="Fraction of the planform under the forebody ramp" causality="parameter" variability="fixed" initial="exact" min="0" max="1" start="0.25"/>
+    <Float64 name="ramp_area_fraction" valueReference="26" description="Fraction of the planform under the forebody ramp" causality="parameter" variability="fixed" initial="exact" min="0" max="1" start="0.3825"/>
     <Float64 name="nozzle_ramp_angle_rad" valueReference="27" description="External-nozzle ramp angle of the aft underbody" causality="parameter" variability="fixed" initial="exact" unit="rad" min="0" max="0.6" start="0.2792526803190927"/>
-    <Float64 name="nozzle_area_fraction" valueReference="28" description="Fraction of the planform under the external nozzle ramp" causality="parameter" variability="fixed" initial="exact" min="0" max="1" start="0.2"/>
+    <Float64 name="nozzle_area_fraction" valueReference="28" description="Fraction of the planform under the external nozzle ramp" causality="parameter" variability="fixed" initial="exact" min="0" max="1" start="0.2769"/>
     <Float64 name="elevon_area_m2" valueReference="29" description="Total elevon area, both sides" causality="parameter" variability="fixed" initial="exact" unit="m2" min="0" start="60"/>
     <Float64 name="elevon_span_m" valueReference="30" description="Total elevon span, both sides (hinge line one chord ahead of the base)" causality="parameter" variability="fixed" initial="exact" unit="m" min="0" start="15"/>
     <Float64 name="elevon_chord_ratio" valueReference="31" description="Elevon chord over local wing chord (subsonic flap effectiveness)" causality="parameter" variability="fixed" initial="exact" min="0" max="1" start="0.25"/>

@@ -48,12 +48,17 @@ pub struct Vehicle {
     /// Forebody compression-ramp angle: the inclination of the inlet ramp to the body axis
     /// (rad). Default 6° (0.1047 rad), a one-ramp inlet of book eq. 2.3.4's kind.
     pub ramp_angle_rad: f64,
-    /// Fraction of the planform under the forebody ramp. Default 0.25.
+    /// Fraction of the planform under the forebody ramp. Default 0.3825: the engine's
+    /// two-dimensional inlet ramp (`ArccParams::DEFAULT`, capture width 12 m × ramp length
+    /// 25 m along the surface, 298.4 m² of planform), so that the ramp the captured air wets
+    /// is the airframe's ramp (docs/interfaces.md, force bookkeeping). 0.25 until 2026-12-15.
     pub ramp_area_fraction: f64,
     /// External-nozzle ramp angle: the aft underbody's upward inclination (rad). Default 16°
     /// (0.2793 rad), a single-expansion-ramp nozzle.
     pub nozzle_ramp_angle_rad: f64,
-    /// Fraction of the planform under the external nozzle ramp. Default 0.20.
+    /// Fraction of the planform under the external nozzle ramp. Default 0.2769: the engine's
+    /// external-nozzle ramp (12 m × 18 m, 216 m² of planform), the surface its jet covers.
+    /// 0.20 until 2026-12-15.
     pub nozzle_area_fraction: f64,
     /// Total elevon area, both sides (m²). Default 60 m² (7.7 % of S).
     pub elevon_area_m2: f64,
@@ -94,9 +99,9 @@ impl Vehicle {
         // 6° as (6 π) / 180, the FMU's start value since it was written; `6.0 * DEG` (what
         // `to_radians` gives) is one ulp larger.
         ramp_angle_rad: 6.0 * std::f64::consts::PI / 180.0,
-        ramp_area_fraction: 0.25,
+        ramp_area_fraction: 0.3825,
         nozzle_ramp_angle_rad: 16.0 * DEG,
-        nozzle_area_fraction: 0.20,
+        nozzle_area_fraction: 0.2769,
         elevon_area_m2: 60.0,
         elevon_span_m: 15.0,
         elevon_chord_ratio: 0.25,
