@@ -267,19 +267,43 @@ impl<M: Model> Instance<M> {
         &mut self,
         vrs: &[fmi2ValueReference],
         ty: VarType,
+        out: impl FnMut(usize, f64),
+    ) -> Result<(), Failure> {
+        self.get_or(vrs, ty, |_, _| None, out)
+    }
+
+    /// [`Self::get`], with `extra(self, vr)` answering a value reference that is not a
+    /// variable of type `ty` in the table (FMI 3.0's `time`): asked only on that path, which
+    /// is otherwise the refusal, so the loop over known variables is the same as FMI 2.0's.
+    #[inline(always)]
+    pub fn get_or(
+        &mut self,
+        vrs: &[fmi2ValueReference],
+        ty: VarType,
+        extra: impl Fn(&Self, fmi2ValueReference) -> Option<f64>,
         mut out: impl FnMut(usize, f64),
     ) -> Result<(), Failure> {
         if self.outputs_dirty && self.state != State::Error {
             self.refresh()?;
         }
         for (k, &vr) in vrs.iter().enumerate() {
-            let i = self.lookup(vr, ty)?;
-            let x = self.core.values.real(i);
-            // A non-finite output never leaves the FMU: every value a host reads is checked
-            // here (one comparison each), and all of them once at the end of initialization.
-            if !x.is_finite() {
-                return Err(Self::non_finite_output(i, x));
-            }
+            let i = vr as usize;
+            let x = match M::variables().get(i) {
+                Some(v) if v.var_type == ty => {
+                    let x = self.core.values.real(i);
+                    // A non-finite output never leaves the FMU: every value a host reads is
+                    // checked here (one comparison each), and all of them once at the end of
+                    // initialization.
+                    if !x.is_finite() {
+                        return Err(Self::non_finite_output(i, x));
+                    }
+                    x
+                }
+                _ => match extra(self, vr) {
+                    Some(x) => x,
+                    None => return Err(Self::bad_reference(vr, ty)),
+                },
+            };
             out(k, x);
         }
         Ok(())
@@ -341,6 +365,13 @@ impl<M: Model> Instance<M> {
     /// fmi2DoStep.
     #[inline(always)]
     pub fn do_step(&mut self, t: f64, h: f64) -> Result<(), Failure> {
+        self.do_step_and(t, h, |_| ())
+    }
+
+    /// [`Self::do_step`], calling `done(self)` after a full step, where the time reached is
+    /// at hand (fmi3DoStep's out-arguments are written there).
+    #[inline(always)]
+    pub fn do_step_and(&mut self, t: f64, h: f64, done: impl FnOnce(&Self)) -> Result<(), Failure> {
         // Comparisons rather than is_finite(): NaN fails them all, and they compile to a few
         // instructions on this path that every step takes.
         if !(h > 0.0 && h <= M::MAX_COMMUNICATION_STEP_S && t.abs() < f64::INFINITY) {
@@ -358,6 +389,7 @@ impl<M: Model> Instance<M> {
                 // t + h from the master's own communication point: never accumulated here.
                 c.time_s = t + h;
                 self.outputs_dirty = true;
+                done(self);
                 Ok(())
             }
             Err(e) => {

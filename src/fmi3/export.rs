@@ -25,32 +25,48 @@ pub(crate) unsafe fn with<M: Model>(
     call: Call,
     body: impl FnOnce(&mut Instance<M>) -> Result<fmi3Status, Failure>,
 ) -> fmi3Status {
+    with_args(c, call, || Ok(()), body)
+}
+
+/// [`with`], checking the call's own arguments with `args` (which must not panic) after the
+/// call sequence and before `body`: a refusal there returns on its own path, so that the
+/// body's successful return stays a plain return of its status.
+#[inline(always)]
+pub(crate) unsafe fn with_args<M: Model>(
+    c: fmi3Instance,
+    call: Call,
+    args: impl FnOnce() -> Result<(), Failure>,
+    body: impl FnOnce(&mut Instance<M>) -> Result<fmi3Status, Failure>,
+) -> fmi3Status {
     if c.is_null() {
         return fmi3Error;
     }
     let inst = c as *mut Instance<M>;
-    if !call.is_allowed_in(Mode::of((*inst).state)) {
-        return refused(&mut *inst, call);
+    // One test of the state's bit, as in FMI 2.0 (the mode table folded into a state mask).
+    if !call.is_allowed_in_state((*inst).state) {
+        return refused(&mut *inst, call.name());
+    }
+    if let Err(e) = args() {
+        return failed(&mut *inst, call.name(), Ok(Err(e)));
     }
     match guarded(|| body(&mut *inst)) {
         Ok(Ok(s)) => s,
-        other => failed(&mut *inst, call, other),
+        other => failed(&mut *inst, call.name(), other),
     }
 }
 
 /// A call made in a mode where it is not allowed (fmi3Fatal included).
 #[cold]
 #[inline(never)]
-fn refused<M: Model>(inst: &mut Instance<M>, call: Call) -> fmi3Status {
+fn refused<M: Model>(inst: &mut Instance<M>, call: &str) -> fmi3Status {
     let mode = Mode::of(inst.state);
     if mode == Mode::Fatal {
-        let m = format!("{} called after fmi3Fatal", call.name());
+        let m = format!("{call} called after fmi3Fatal");
         inst.logger.log(fmi3Error, &m);
         return fmi3Error;
     }
     let m = format!(
-        "{} is not allowed in {} (FMI 3.0 co-simulation call sequence)",
-        call.name(),
+        "{call} is not allowed in {} (FMI 3.0 co-simulation call sequence)",
         mode.name()
     );
     inst.logger.log(fmi3Error, &m);
@@ -63,7 +79,7 @@ fn refused<M: Model>(inst: &mut Instance<M>, call: Call) -> fmi3Status {
 #[inline(never)]
 fn failed<M: Model>(
     inst: &mut Instance<M>,
-    call: Call,
+    call: &str,
     outcome: Result<Result<fmi3Status, Failure>, String>,
 ) -> fmi3Status {
     match outcome {
@@ -76,7 +92,7 @@ fn failed<M: Model>(
             s
         }
         Err(panic) => {
-            let m = format!("internal error in {}: {panic}", call.name());
+            let m = format!("internal error in {call}: {panic}");
             inst.logger.log(fmi3Fatal, &m);
             inst.state = State::Fatal;
             fmi3Fatal
@@ -243,28 +259,47 @@ pub unsafe fn get<M: Model, T>(
     ty: VarType,
     convert: impl Fn(f64) -> T,
 ) -> fmi3Status {
-    with::<M>(c, Call::Get, |i| {
-        let vrs = slice(vr, n).ok_or_else(|| bad_args("valueReferences"))?;
+    let args = || {
+        slice(vr, n).ok_or_else(|| bad_args("valueReferences"))?;
         if n_values != n {
             return Err(wrong_count(n_values, n));
         }
         if out.is_null() && n > 0 {
             return Err(bad_args("values"));
         }
-        let time_vr = time_value_reference::<M>();
-        if ty == VarType::Real && vrs.contains(&time_vr) {
-            for (k, &v) in vrs.iter().enumerate() {
-                if v == time_vr {
-                    *out.add(k) = convert(i.time_s());
-                } else {
-                    i.get(&[v], ty, |_, x| *out.add(k) = convert(x))?;
-                }
-            }
-            return Ok(fmi3OK);
-        }
-        i.get(vrs, ty, |k, x| *out.add(k) = convert(x))
-            .map(|_| fmi3OK)
+        Ok(())
+    };
+    with_args::<M>(c, Call::Get, args, |i| {
+        // Checked by `args`.
+        let vrs = slice(vr, n).unwrap_or_default();
+        // `time` is not in the variable table, so the shared loop reaches it only where it
+        // would refuse an unknown value reference: the known ones cost what they do in FMI 2.0.
+        i.get_or(
+            vrs,
+            ty,
+            |i, v| (ty == VarType::Real && v == time_value_reference::<M>()).then(|| i.time_s()),
+            |k, x| *out.add(k) = convert(x),
+        )
+        .map(|_| fmi3OK)
     })
+}
+
+/// A refused fmi3Set*: when the value references include `time`, that is the reason given
+/// (it is outside the variable table, so the shared check refuses it as unknown, before
+/// anything is applied).
+#[cold]
+#[inline(never)]
+fn set_refused<M: Model>(vrs: &[fmi3ValueReference], e: Failure) -> Failure {
+    let time_vr = time_value_reference::<M>();
+    if vrs.contains(&time_vr) {
+        return (
+            fmi3Error,
+            format!(
+                "value reference {time_vr} is `time`, the independent variable: it cannot be set"
+            ),
+        );
+    }
+    e
 }
 
 /// fmi3SetFloat64 / fmi3SetInt32 / fmi3SetBoolean, by type: every value is checked (type,
@@ -280,22 +315,24 @@ pub unsafe fn set<M: Model, T: Copy>(
     ty: VarType,
     convert: impl Fn(T) -> f64,
 ) -> fmi3Status {
-    with::<M>(c, Call::Set, |i| {
-        let vrs = slice(vr, n).ok_or_else(|| bad_args("valueReferences"))?;
+    let args = || {
+        slice(vr, n).ok_or_else(|| bad_args("valueReferences"))?;
         if n_values != n {
             return Err(wrong_count(n_values, n));
         }
-        let vals = slice(value, n).ok_or_else(|| bad_args("values"))?;
-        if vrs.contains(&time_value_reference::<M>()) {
-            return Err((
-                fmi3Error,
-                format!(
-                    "value reference {} is `time`, the independent variable: it cannot be set",
-                    time_value_reference::<M>()
-                ),
-            ));
+        slice(value, n).ok_or_else(|| bad_args("values"))?;
+        Ok(())
+    };
+    with_args::<M>(c, Call::Set, args, |i| {
+        // Checked by `args`.
+        let (vrs, vals) = (
+            slice(vr, n).unwrap_or_default(),
+            slice(value, n).unwrap_or_default(),
+        );
+        match i.set(vrs, ty, |k| convert(vals[k])) {
+            Ok(()) => Ok(fmi3OK),
+            Err(e) => Err(set_refused::<M>(vrs, e)),
         }
-        i.set(vrs, ty, |k| convert(vals[k])).map(|_| fmi3OK)
     })
 }
 
@@ -312,26 +349,77 @@ pub unsafe fn do_step<M: Model>(
     early_return: *mut fmi3Boolean,
     last_successful_time: *mut fmi3Float64,
 ) -> fmi3Status {
-    with::<M>(c, Call::DoStep, |i| {
-        if event_handling_needed.is_null()
-            || terminate_simulation.is_null()
-            || early_return.is_null()
-            || last_successful_time.is_null()
-        {
-            return Err(bad_args(
-                "eventHandlingNeeded, terminateSimulation, earlyReturn or lastSuccessfulTime",
+    let outs = || {
+        // Any of the four NULL: the smallest address is 0 (three compares, one branch).
+        let least = (event_handling_needed as usize)
+            .min(terminate_simulation as usize)
+            .min(early_return as usize)
+            .min(last_successful_time as usize);
+        if least == 0 {
+            return Err(null_out_argument(
+                event_handling_needed,
+                terminate_simulation,
+                early_return,
+                last_successful_time,
             ));
         }
-        let stepped = i.do_step(t, h);
+        // Never set, whatever the step does: written here, these two pointers need not
+        // survive the step.
         *event_handling_needed = fmi3False;
         *early_return = fmi3False;
-        *terminate_simulation = i.model().terminated() as fmi3Boolean;
-        // After a full step the time reached is t + h; after a discarded one, the model's own
-        // answer (FMI 2.0's fmi2LastSuccessfulTime), else the last communication point.
-        *last_successful_time = match &stepped {
-            Ok(()) => i.time_s(),
-            Err(_) => i.model().last_successful_time_s().unwrap_or(i.time_s()),
-        };
-        stepped.map(|_| fmi3OK)
+        Ok(())
+    };
+    with_args::<M>(c, Call::DoStep, outs, |i| {
+        let stepped = i.do_step_and(t, h, |i| {
+            *terminate_simulation = i.model().terminated() as fmi3Boolean;
+            // After a full step the time reached is t + h.
+            *last_successful_time = i.time_s();
+        });
+        match stepped {
+            Ok(()) => Ok(fmi3OK),
+            Err(e) => Err(step_not_done(
+                i,
+                e,
+                terminate_simulation,
+                last_successful_time,
+            )),
+        }
     })
+}
+
+/// The refusal of an fmi3DoStep whose out-arguments include NULL, naming the first.
+#[cold]
+#[inline(never)]
+fn null_out_argument(
+    event_handling_needed: *mut fmi3Boolean,
+    terminate_simulation: *mut fmi3Boolean,
+    early_return: *mut fmi3Boolean,
+    last_successful_time: *mut fmi3Float64,
+) -> Failure {
+    bad_args(if event_handling_needed.is_null() {
+        "eventHandlingNeeded"
+    } else if terminate_simulation.is_null() {
+        "terminateSimulation"
+    } else if early_return.is_null() {
+        "earlyReturn"
+    } else {
+        debug_assert!(last_successful_time.is_null());
+        "lastSuccessfulTime"
+    })
+}
+
+/// The out-arguments of a step that failed or was discarded (or was refused for its
+/// arguments): `lastSuccessfulTime` is the model's own answer (FMI 2.0's
+/// fmi2LastSuccessfulTime), else the last communication point.
+#[cold]
+#[inline(never)]
+unsafe fn step_not_done<M: Model>(
+    i: &Instance<M>,
+    e: Failure,
+    terminate_simulation: *mut fmi3Boolean,
+    last_successful_time: *mut fmi3Float64,
+) -> Failure {
+    *terminate_simulation = i.model().terminated() as fmi3Boolean;
+    *last_successful_time = i.model().last_successful_time_s().unwrap_or(i.time_s());
+    e
 }

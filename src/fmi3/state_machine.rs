@@ -128,6 +128,40 @@ impl Call {
     pub fn is_allowed_in(self, mode: Mode) -> bool {
         self.allowed() & mode as u8 != 0
     }
+
+    /// [`Self::allowed`] as a mask of the shared (FMI 2.0) states that [`Mode::of`] maps
+    /// onto those modes, so that the check on every call is one test of the instance's state
+    /// bit, as in FMI 2.0, instead of the state-to-mode mapping first.
+    pub const fn allowed_states(self) -> u16 {
+        const fn pick(m: u8, bit: u8, states: u16) -> u16 {
+            if m & bit != 0 {
+                states
+            } else {
+                0
+            }
+        }
+        let m = self.allowed();
+        pick(m, INST, State::Instantiated as u16)
+            | pick(m, INIT, State::InitializationMode as u16)
+            | pick(
+                m,
+                STEP,
+                State::StepComplete as u16
+                    | State::StepInProgress as u16
+                    | State::StepFailed as u16
+                    | State::StepCanceled as u16,
+            )
+            | pick(m, TERM, State::Terminated as u16)
+            | pick(m, ERR, State::Error as u16)
+            | pick(m, Mode::Fatal as u8, State::Fatal as u16)
+    }
+
+    /// True when the call is legal for an instance in the shared state `s` (the same answer
+    /// as `self.is_allowed_in(Mode::of(s))`).
+    #[inline(always)]
+    pub fn is_allowed_in_state(self, s: State) -> bool {
+        self.allowed_states() & s as u16 != 0
+    }
 }
 
 #[cfg(test)]
@@ -145,6 +179,42 @@ mod tests {
             (State::Error, false),
         ] {
             assert_eq!(Call::DoStep.is_allowed_in(Mode::of(s)), ok, "{s:?}");
+        }
+    }
+
+    #[test]
+    fn the_state_mask_agrees_with_the_mode_table() {
+        let states = [
+            State::Instantiated,
+            State::InitializationMode,
+            State::StepComplete,
+            State::StepInProgress,
+            State::StepFailed,
+            State::StepCanceled,
+            State::Terminated,
+            State::Error,
+            State::Fatal,
+        ];
+        for c in [
+            Call::SetDebugLogging,
+            Call::EnterInitializationMode,
+            Call::ExitInitializationMode,
+            Call::Terminate,
+            Call::Reset,
+            Call::Get,
+            Call::Set,
+            Call::Dependencies,
+            Call::FmuState,
+            Call::DoStep,
+            Call::Unsupported("fmi3EnterEventMode"),
+        ] {
+            for s in states {
+                assert_eq!(
+                    c.is_allowed_in_state(s),
+                    c.is_allowed_in(Mode::of(s)),
+                    "{c:?} in {s:?}"
+                );
+            }
         }
     }
 

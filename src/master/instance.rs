@@ -244,9 +244,10 @@ impl Instance {
         self.strict(c)
     }
 
-    /// fmi2SetReal / fmi3SetFloat64.
+    /// fmi2SetReal / fmi3SetFloat64 of `values` (same length as `vr`).
     #[inline(always)]
     pub fn set_real(&mut self, vr: &[u32], values: &[f64]) -> Result<()> {
+        debug_assert_eq!(vr.len(), values.len());
         if vr.is_empty() {
             return Ok(());
         }

@@ -148,7 +148,9 @@ impl Backend for V3 {
 
     #[inline(always)]
     fn get_real(&mut self, vr: &[u32], out: &mut [f64]) -> Call {
-        let n = vr.len().min(out.len());
+        // As for FMI 2.0, the caller passes slices of one length ([`Instance::get_real`]).
+        debug_assert_eq!(vr.len(), out.len());
+        let n = vr.len();
         // SAFETY: both pointers are valid for n elements; scalars, so nValues = nvr.
         let s =
             unsafe { (self.lib().get_float64)(self.instance, vr.as_ptr(), n, out.as_mut_ptr(), n) };
@@ -157,7 +159,8 @@ impl Backend for V3 {
 
     #[inline(always)]
     fn set_real(&mut self, vr: &[u32], values: &[f64]) -> Call {
-        let n = vr.len().min(values.len());
+        debug_assert_eq!(vr.len(), values.len());
+        let n = vr.len();
         // SAFETY: both pointers are valid for n elements.
         let s =
             unsafe { (self.lib().set_float64)(self.instance, vr.as_ptr(), n, values.as_ptr(), n) };
@@ -215,24 +218,28 @@ impl Backend for V3 {
 
     #[inline(always)]
     fn do_step(&mut self, t_s: f64, h_s: f64, may_restore: bool) -> Call {
-        let (mut event, mut terminate, mut early) = (false, false, false);
-        let mut last = f64::NAN;
-        // SAFETY: a live instance; every out pointer is valid.
+        // eventHandlingNeeded and earlyReturn: never acted on (no Event Mode, no early
+        // return asked for). terminateSimulation and lastSuccessfulTime are written straight
+        // into the fields that keep them, preset in case the FMU leaves them unwritten.
+        let mut ignored = [false; 2];
+        self.terminate = false;
+        self.last_successful_time_s = f64::NAN;
+        let f = self.lib().do_step;
+        let [event, early] = &mut ignored;
+        // SAFETY: a live instance; every out pointer is valid for the call.
         let s = unsafe {
-            (self.lib().do_step)(
+            f(
                 self.instance,
                 t_s,
                 h_s,
                 !may_restore,
-                &mut event,
-                &mut terminate,
-                &mut early,
-                &mut last,
+                event,
+                &mut self.terminate,
+                early,
+                &mut self.last_successful_time_s,
             )
         };
-        self.terminate = terminate;
-        self.last_successful_time_s = last;
-        if terminate && (s == fmi3OK || s == fmi3Warning) {
+        if self.terminate && (s == fmi3OK || s == fmi3Warning) {
             // The termination request is handled where a Discard is (see the module doc).
             return ("fmi3DoStep", fmi3Discard);
         }
