@@ -4,6 +4,10 @@ with mingw-w64), the DLL exports every fmi2 function the Linux library does, and
 under Wine through a tiny C host (tests/win64/host.c, built here with mingw-w64) to the same
 trajectory as its Linux binary in our master.
 
+The FMI 3.0 archives (target/fmu3/<id>.fmu) hold the same libraries as
+binaries/x86_64-windows/<id>.dll; every one of them runs under Wine through the FMI 3.0 host
+(tests/win64/host3.c) to the outputs that fmpy gets from the archive's Linux library.
+
 The tools (x86_64-w64-mingw32-gcc, -objdump, wine) come from Debian's gcc-mingw-w64-x86-64 and
 wine64; `.ci/run` installs them and sets ARCC_REQUIRE_WIN64=1, so that in CI a missing tool is
 a failure, not a skip.
@@ -14,15 +18,20 @@ import shutil
 import subprocess
 import zipfile
 
+import fmpy
 import numpy as np
 import pytest
 from fmpy.util import read_csv
 
 from conftest import FMU_DIR, ROOT
 from master_support import run_arcc
+from test_fmi3_fmus import CASES as FMI3_CASES
 
 IDS = sorted(p.name for p in (ROOT / "fmus").iterdir() if (p / "Cargo.toml").is_file())
 HOST_C = ROOT / "tests" / "win64" / "host.c"
+HOST3_C = ROOT / "tests" / "win64" / "host3.c"
+FMU3_DIR = FMU_DIR.with_name("fmu3")
+FMI3_IDS = sorted(p.stem for p in (ROOT / "modeldescriptions" / "fmi3").glob("*.xml"))
 SHIM_C = ROOT / "tests" / "win64" / "bcryptprimitives.c"
 
 
@@ -119,3 +128,108 @@ def test_val_vehicle_dynamics_dll_under_wine_matches_the_linux_binary(tmp_path):
         np.testing.assert_allclose(wine_rows[:, k], col, rtol=1e-12, atol=atol, err_msg=o)
     # A real trajectory: the vehicle has moved along its orbit.
     assert ours["vehicle_dynamics.latitude_rad"][-1] != ours["vehicle_dynamics.latitude_rad"][0]
+
+
+@pytest.fixture(scope="module")
+def fmi3_host(tmp_path_factory):
+    """host3.exe with the bcryptprimitives.dll stand-in beside it, and a Wine prefix, built
+    once for the FMI 3.0 runs."""
+    gcc = tool("x86_64-w64-mingw32-gcc")
+    wine = tool("wine")
+    d = tmp_path_factory.mktemp("win64_fmi3")
+    host = d / "host3.exe"
+    subprocess.run([gcc, "-O2", "-Wall", "-Wextra", "-Werror", "-o", str(host), str(HOST3_C)], check=True)
+    subprocess.run([gcc, "-O2", "-Wall", "-Werror", "-shared", "-o", str(d / "bcryptprimitives.dll"),
+                    str(SHIM_C), "-ladvapi32"], check=True)
+    env = dict(os.environ, WINEPREFIX=str(d / "wineprefix"), WINEDEBUG="-all")
+    return wine, host, env
+
+
+def host3_arguments(md, case) -> tuple:
+    """The start values and constant inputs of a test_fmi3_fmus case as host3 arguments
+    (VR=VALUE, iVR=VALUE for an input, bVR=0|1), and the Float64 outputs (name, vr)."""
+    var = {v.name: v for v in md.modelVariables}
+    args = []
+    values = dict(case.get("start_values", {}))
+    inputs = case.get("input")
+    if inputs is not None:
+        values.update({n: inputs[n][0].item() for n in inputs.dtype.names if n != "time"})
+    for name, x in values.items():
+        v = var[name]
+        if v.type == "Boolean":
+            args.append(f"b{v.valueReference}={int(bool(x))}")
+        else:
+            assert v.type == "Float64", (name, v.type)
+            prefix = "i" if v.causality == "input" else ""
+            args.append(f"{prefix}{v.valueReference}={float(x)!r}")  # repr: the same double back
+    outputs = [(v.name, v.valueReference) for v in md.modelVariables
+               if v.causality == "output" and v.type == "Float64"]
+    return args, outputs
+
+
+# The bound on |Wine - Linux| / |Linux| for each FMU's outputs: at the first communication
+# point, and after it. The same Rust code compiled for two targets; only the C math libraries
+# underneath (mingw-w64's msvcrt against glibc: pow, exp, log, sin, cos, atan2) may round
+# differently in the last bit. Measured on these cases: aerodynamics, guidance and
+# rocket_engine bit-identical; vehicle_dynamics 5e-13 at most (the density's exponential,
+# through the dynamic pressure), hence 1e-11 for the explicit models. arcc_engine closes its
+# cycle by iterative searches (Brent on the air flow to 1e-10 of its bracket, the burner's
+# equilibrium) which start cold at t = 0, where a last-bit difference steers them to another
+# point within their tolerances: 3.4e-5 on station 5's pressure (the nearly choked station;
+# 1.3e-6 on the thrust); from the next point on they start warm from the previous answer, and
+# agree to 1.6e-9. Hence 1e-4, then 1e-7. Any ABI mistake (an argument in the wrong place, a
+# bool read as an int, an input not set) is orders of magnitude larger.
+WINE_RTOL = {"arcc_engine": (1e-4, 1e-7)}
+WINE_RTOL_EXPLICIT = (1e-11, 1e-11)
+
+
+@pytest.mark.parametrize("fmu_id", FMI3_IDS)
+def test_prop_fmi3_dll_under_wine_matches_the_linux_library_in_fmpy(fmu_id, fmi3_host, tmp_path):
+    """Every FMI 3.0 FMU's Windows DLL, run under Wine by host3.c on the case of
+    test_fmi3_fmus.py (its start values, its constant inputs, its step as the communication step,
+    its stop time), against fmpy's run of the same archive's Linux library: the same calls on
+    the same time grid (fmpy's communication points k h, each step the difference of two) give
+    every Float64 output to the bound of WINE_RTOL (see there why)."""
+    wine, host, env = fmi3_host
+    path = FMU3_DIR / f"{fmu_id}.fmu"
+    if not path.is_file():
+        pytest.fail(f"{path} is missing: run `cargo run --release -- package --win64` first")
+    dll_name = f"binaries/x86_64-windows/{fmu_id}.dll"
+    with zipfile.ZipFile(path) as z:
+        if dll_name not in z.namelist():
+            # Packaged without --win64 (scripts/test-all does it only with the Rust target and
+            # mingw-w64 there): a skip, but a failure in CI, as for a missing tool.
+            message = f"{path} has no {dll_name}: run `cargo run --release -- package --win64`"
+            if os.environ.get("ARCC_REQUIRE_WIN64") == "1":
+                pytest.fail(message)
+            pytest.skip(message)
+        z.extract(dll_name, tmp_path)
+    md = fmpy.read_model_description(str(path))
+    case = FMI3_CASES[fmu_id]
+    steps = round(case["stop_time"] / case["step_size"])
+    args, outputs = host3_arguments(md, case)
+    assert outputs, fmu_id
+    dll = "Z:" + str(tmp_path / dll_name).replace("/", "\\")
+    p = subprocess.run([wine, str(host), dll, md.instantiationToken, repr(case["step_size"]), str(steps),
+                        *args, *[str(vr) for _, vr in outputs]],
+                       capture_output=True, text=True, env=env, timeout=300)
+    assert p.returncode == 0, p.stderr
+    lines = [line.split() for line in p.stdout.splitlines() if line.strip()]
+    assert len(lines) == (steps + 1) * len(outputs), p.stdout[-2000:]
+    wine_time = np.array([float(t) for t, _, _ in lines]).reshape(-1, len(outputs))[:, 0]
+    wine_rows = np.array([float(v) for _, _, v in lines]).reshape(-1, len(outputs))
+
+    # fmpy's Co-Simulation communication step is its output interval (by default the
+    # model's defaultExperiment stepSize, not `step_size`): the case's step, given as that.
+    ours = fmpy.simulate_fmu(str(path), **case, output_interval=case["step_size"])
+    assert len(ours) == steps + 1
+    # The same communication points, exactly: both are k h.
+    np.testing.assert_array_equal(wine_time, ours["time"])
+    # Not a run of zeros, which two broken builds could agree on.
+    assert any(np.any(ours[n] != 0.0) for n, _ in outputs), fmu_id
+    first, after = WINE_RTOL.get(fmu_id, WINE_RTOL_EXPLICIT)
+    for k, (name, _) in enumerate(outputs):
+        # atol 0: an exact zero on one side must be an exact zero on the other.
+        np.testing.assert_allclose(wine_rows[:1, k], ours[name][:1], rtol=first, atol=0.0,
+                                   err_msg=f"{name} at t = 0")
+        np.testing.assert_allclose(wine_rows[1:, k], ours[name][1:], rtol=after, atol=0.0, err_msg=name)
