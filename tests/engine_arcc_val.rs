@@ -169,7 +169,8 @@ fn prop_envelope_gives_finite_outputs_or_a_named_error() {
 }
 
 /// Mass, momentum, energy and elements through the duct (stations 2 → 5), from the duct's
-/// own station states, at an ejector, a ram and a scram point. Tolerances: mass 1e-12 relative
+/// own station states, at an ejector, a ram and a scram point, with the burner's wall friction,
+/// wall heat and transpiration coolant from its march along x. Tolerances: mass 1e-12 relative
 /// (sums of the same doubles); momentum 1e-9, the mixer's and burner's root-finds on V (1e-12
 /// and 1e-13 of their brackets) and the temperature Newton (1e-12) over two segments; energy
 /// and elements 1e-9, the equilibrium solver's convergence on the burner exit's enthalpy and
@@ -242,15 +243,35 @@ fn prop_duct_conserves_mass_momentum_energy_and_elements() {
             i5 + s.friction_n,
             i3
         );
-        // Energy: the total enthalpy flux, the hydrogen at 300 K.
+        // Energy with the wall: the stream gives Q_wall to the wall, the transpiration coolant
+        // takes it from its supply at 300 K to the wall temperature and brings it back as it
+        // enters: ṁ5 H5 = Σ ṁ H (3) + ṁ_fuel h_H2(300 K) + ṁ_c h_H2(T_w) − Q_wall.
+        assert!(s.coolant_kg_s > 0.0 && s.burner.wall_heat_w > 0.0 && s.burner.friction_n > 0.0);
         let h_h2 = hydrogen.at(300.0, 1e5).enthalpy_j_kg;
+        let h_wall = hydrogen.at(p.wall_temperature_k, 1e5).enthalpy_j_kg;
         let e_in = s.primary_3.mass_flow_kg_s * s.primary_3.total_enthalpy_j_kg()
             + s.air_3.mass_flow_kg_s * s.air_3.total_enthalpy_j_kg()
-            + injected * h_h2;
+            + s.duct_fuel_kg_s * h_h2
+            + s.coolant_kg_s * h_wall
+            - s.burner.wall_heat_w;
         let e_out = s.burned_5.mass_flow_kg_s * s.burned_5.total_enthalpy_j_kg();
         assert!(
             (e_out - e_in).abs() < 1e-9 * e_in.abs().max(m4 * 1e6),
             "M {mach}: energy {e_out} vs {e_in}"
+        );
+        // The march's own frozen exit closes the same balance to its accuracy (1e-5 per step
+        // on T and V, so 1e-4 of the flux scale ṁ·1 MJ/kg).
+        let e_march = s.burned_5.mass_flow_kg_s * s.burner.exit_total_enthalpy_j_kg;
+        assert!(
+            (e_march - e_in).abs() < 1e-4 * m4 * 1e6,
+            "M {mach}: marched energy {e_march} vs {e_in}"
+        );
+        eprintln!(
+            "M {mach}: coolant {:.2} kg/s ({:.3} %), wall heat {:.1} MW, burner friction {:.0} N",
+            s.coolant_kg_s,
+            100.0 * s.coolant_kg_s / s.burned_5.mass_flow_kg_s,
+            s.burner.wall_heat_w * 1e-6,
+            s.burner.friction_n
         );
         // Elements: H, O, N, Ar.
         let budget = |g: &gas::Gas| ElementBudget::from_moles_per_kg(g.moles_per_kg()).mol_per_kg;

@@ -42,7 +42,7 @@
     <Float64 name="thrust_offset_m" valueReference="16" description="Thrust line below the c.g. (nose-up moment for positive thrust)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0"/>
     <Float64 name="wall_roughness_m" valueReference="17" description="Equivalent sand roughness of the duct walls" causality="parameter" variability="fixed" initial="exact" unit="m" min="0" start="2e-5"/>
     <Float64 name="wall_temperature_k" valueReference="18" description="Duct wall temperature" causality="parameter" variability="fixed" initial="exact" unit="K" min="0" start="1000"/>
-    <Float64 name="transpiration_blowing_ratio" valueReference="19" description="Transpiration blowing ratio (rho v)_wall/(rho u)_edge of the hydrogen coolant" causality="parameter" variability="fixed" initial="exact" min="0" start="0.001"/>
+    <Float64 name="heat_release_shape" valueReference="19" description="Heat-release shape theta of the burner's mixing efficiency theta x/(1 + (theta - 1) x), x the fraction of the burner length" causality="parameter" variability="fixed" initial="exact" min="1" max="10" start="5"/>
     <Float64 name="inlet_subsonic_recovery" valueReference="20" description="Total-pressure recovery of the subsonic inlet" causality="parameter" variability="fixed" initial="exact" min="0" max="1" start="0.97"/>
     <Float64 name="airbreathing_q_min_pa" valueReference="21" description="In supersonic flight below this dynamic pressure the duct takes no air" causality="parameter" variability="fixed" initial="exact" unit="Pa" min="0" start="1000"/>
     <Float64 name="mach" valueReference="22" description="Flight Mach number" causality="input" variability="continuous" min="0" max="40" start="0"/>

@@ -141,5 +141,36 @@ fn text(h: f64, x: &ArccInputs, o: &ArccOutputs) -> String {
             species.join(", ")
         );
     }
+    let b = &o.burner;
+    if b.profile.iter().any(|pt| pt.p_pa > 0.0) {
+        s += &format!(
+            "\nburner 4 -> 5 (marched, frozen at the local mixing efficiency; half the heat by \
+             x = {:.2} m)\n\
+             wall heat {:.3} MW into the coolant and back; coolant {:.3} kg/s ({:.3} % of the \
+             exit flow); duct fuel {:.3} kg/s; wall friction {:.1} N\n\
+             marched frozen exit over the equilibrium exit: T {:+.4}, p {:+.4}, V {:+.4}\n\
+             {:>8} {:>12} {:>9} {:>8} {:>8}\n",
+            b.half_heat_x_m,
+            b.wall_heat_w * 1e-6,
+            b.coolant_kg_s,
+            100.0 * b.coolant_fraction,
+            b.duct_fuel_kg_s,
+            b.friction_n,
+            b.frozen_minus_equilibrium[0],
+            b.frozen_minus_equilibrium[1],
+            b.frozen_minus_equilibrium[2],
+            "x (m)",
+            "p (Pa)",
+            "T (K)",
+            "M",
+            "eta",
+        );
+        for pt in &b.profile {
+            s += &format!(
+                "{:>8.2} {:>12.1} {:>9.1} {:>8.3} {:>8.3}\n",
+                pt.x_m, pt.p_pa, pt.t_k, pt.mach, pt.efficiency
+            );
+        }
+    }
     s
 }

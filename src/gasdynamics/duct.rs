@@ -161,6 +161,8 @@ impl Frame {
 pub trait DuctModel {
     /// The drivers (dA/A, heat, friction, dm/m, dW/W, dγ/γ) per metre at the state `s`.
     fn rates(&mut self, s: &DuctState) -> Drivers;
+    /// Called with the start and each accepted station, in order (a profile's recorder).
+    fn accepted(&mut self, _s: &DuctState) {}
 }
 
 /// Any closure of the state is a model.
@@ -267,6 +269,7 @@ pub fn integrate_duct(
         });
     }
     let (mut x, mut y) = (start.x_m, y0);
+    model.accepted(&start);
     let mut h = 0.01 * length;
     let mut steps = 0;
     while x < x_end_m {
@@ -315,6 +318,7 @@ pub fn integrate_duct(
                             x + h_try
                         };
                         y = s.y;
+                        model.accepted(&frame.state(x, &y));
                         h = next_step(h_try, err);
                         break;
                     }
@@ -356,12 +360,12 @@ fn sonic_approach(
         w[0] = u.ln();
         Approach::TurnedAway(z[0], w)
     };
-    let mut f = |t: f64, v: &Vector| rates_u(model, frame, t, v);
-    let Some(mut k1) = f(u, &z) else {
+    let Some(mut k1) = rates_u(model, frame, u, &z) else {
         return Ok(back(u, &z));
     };
     let mut h = 0.25 * (1.0 - u);
     for _ in 0..MAX_STEPS {
+        let mut f = |t: f64, v: &Vector| rates_u(model, frame, t, v);
         let remaining = 1.0 - u;
         let landing = h.abs() >= remaining.abs();
         let h_try = if landing { remaining } else { h };
@@ -394,6 +398,7 @@ fn sonic_approach(
         }
         u += h_try;
         z = s.y;
+        model.accepted(&to_state(u, &z));
         k1 = s.rate;
         h = next_step(h_try, err);
     }

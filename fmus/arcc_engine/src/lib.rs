@@ -35,7 +35,7 @@ impl CoreModel for Mapping {
             rocket_expansion_ratio, chamber_pressure_max_pa, chamber_pressure_min_pa,
             mixing_length_m, combustor_length_m, nozzle_ramp_angle_rad, nozzle_ramp_length_m,
             nozzle_ramp_start_aft_of_cg_m, thrust_offset_m, wall_roughness_m, wall_temperature_k,
-            transpiration_blowing_ratio, inlet_subsonic_recovery, airbreathing_q_min_pa,
+            heat_release_shape, inlet_subsonic_recovery, airbreathing_q_min_pa,
         } }
     }
 

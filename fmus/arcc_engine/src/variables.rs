@@ -26,7 +26,7 @@ arcc::fmi2_variables! {
     thrust_offset_m: Real, Parameter, Fixed, "m", start Some(P::DEFAULT.thrust_offset_m), "Thrust line below the c.g. (nose-up moment for positive thrust)";
     wall_roughness_m: Real, Parameter, Fixed, "m", start Some(P::DEFAULT.wall_roughness_m), min 0.0, "Equivalent sand roughness of the duct walls";
     wall_temperature_k: Real, Parameter, Fixed, "K", start Some(P::DEFAULT.wall_temperature_k), min 0.0, "Duct wall temperature";
-    transpiration_blowing_ratio: Real, Parameter, Fixed, "", start Some(P::DEFAULT.transpiration_blowing_ratio), min 0.0, "Transpiration blowing ratio (rho v)_wall/(rho u)_edge of the hydrogen coolant";
+    heat_release_shape: Real, Parameter, Fixed, "", start Some(P::DEFAULT.heat_release_shape), min 1.0, max 10.0, "Heat-release shape theta of the burner's mixing efficiency theta x/(1 + (theta - 1) x), x the fraction of the burner length";
     inlet_subsonic_recovery: Real, Parameter, Fixed, "", start Some(P::DEFAULT.inlet_subsonic_recovery), min 0.0, max 1.0, "Total-pressure recovery of the subsonic inlet";
     airbreathing_q_min_pa: Real, Parameter, Fixed, "Pa", start Some(P::DEFAULT.airbreathing_q_min_pa), min 0.0, "In supersonic flight below this dynamic pressure the duct takes no air";
     mach: Real, Input, Continuous, "", start Some(0.0), min 0.0, max 40.0, "Flight Mach number";

@@ -26,6 +26,8 @@ pub struct ExitWarm {
     pub sonic_speed_m_s: Option<f64>,
     /// The last exit speed (m/s).
     pub exit_speed_m_s: Option<f64>,
+    /// The last burner products' equilibrium ([`super::burner`]).
+    pub products: Option<EquilibriumState>,
 }
 
 /// Relative tolerance of the sonic speed of [`equilibrium_exit`]. The flux is stationary

@@ -128,15 +128,36 @@ pub fn scram(
         Err(e) if is_choke(&e) => return Ok(None),
         Err(e) => return Err(e),
     };
-    let (mut lo, mut hi, mut best) = (0.0, 1.0, zero);
-    for _ in 0..30 {
-        let mid = 0.5 * (lo + hi);
-        match run(mid, warm) {
+    // The burner's choking margin is continuous in the fuel scale (negative beyond the limit,
+    // and the march's −(1 − x*/L) when it chokes inside), so Brent converges on it in about
+    // ten solutions where bisection to the same 1e-9 took thirty.
+    let mut residual = |scale: f64| match run(scale, warm) {
+        Ok(duct) => duct.margin,
+        Err(ArccError::ThermalChoke { margin }) => margin,
+        Err(e) if is_choke(&e) => -1.0,
+        Err(_) => f64::NAN,
+    };
+    let root = match crate::numerics::brent(&mut residual, 0.0, 1.0, 1e-9, MAX_ITER) {
+        Ok(r) => r.x,
+        Err(_) => {
+            return Ok(Some(Closed {
+                phase: OperatingPhase::Scram,
+                duct: zero,
+                constraint: EjectorConstraint::FuelLimited,
+                unknown: 0.0,
+            }))
+        }
+    };
+    // The unchoked side of the root.
+    let (mut scale, mut best) = (0.0, zero);
+    for k in 0..40 {
+        let trial = (root * (1.0 - 1e-9 * f64::from(k * k))).max(0.0);
+        match run(trial, warm) {
             Ok(dm) => {
-                lo = mid;
-                best = dm;
+                (scale, best) = (trial, dm);
+                break;
             }
-            Err(e) if is_choke(&e) => hi = mid,
+            Err(e) if is_choke(&e) => {}
             Err(e) => return Err(e),
         }
     }
@@ -144,7 +165,7 @@ pub fn scram(
         phase: OperatingPhase::Scram,
         duct: best,
         constraint: EjectorConstraint::FuelLimited,
-        unknown: lo,
+        unknown: scale,
     }))
 }
 

@@ -8,26 +8,31 @@
 //!   The air may not pass M = 1 at station 3: when even the sonic air needs more area than the
 //!   plume leaves, the air flow is at the Fabri limit ([`ArccError::Choked`]).
 //! - Mixing (3 → 4): constant area; mass, I (less wall friction) and H conserved.
-//! - Burning (4 → 5): constant area; hydrogen injected (duct fuel and transpiration coolant,
-//!   no axial momentum, eq. 2.4.1.28 with y = 0) and the exit in equilibrium.
-//! - Friction: the compressible turbulent flat plate (Van Driest II, [`crate::aero::friction`])
-//!   or the fully rough wall (Schlichting, *Boundary-Layer Theory*, 7th ed., eq. 21.29,
-//!   c_f = (2.87 + 1.58 log10(L/k))^−2.5), whichever is larger, at the segment's entry state;
-//!   with transpiration the blowing law c_f/c_f0 = ln(1 + b)/b, b = F/(c_f0/2) (Kays &
-//!   Crawford, 4th ed., eq. 11-34). The wall heat is carried back to the stream by the
-//!   hydrogen that cooled it (regenerative), so the duct is adiabatic overall.
+//! - Burning (4 → 5): constant area; the duct fuel injected at the head (no axial momentum,
+//!   eq. 2.4.1.28 with y = 0, a frozen ṁ, I, H step), then marched along x with the influence
+//!   coefficients ([`super::burner`]: heat release by a mixing efficiency, local wall friction,
+//!   wall heat and the transpiration coolant it sizes). The exit is the equilibrium control
+//!   volume on ṁ5 = ṁ_head + ṁ_coolant, I5 = I4 − ∫τ_w dA_w (the march's friction) and
+//!   H5 with the coolant at its supply enthalpy: the wall heat is carried back to the stream
+//!   by the hydrogen that cooled it (regenerative), so the duct is adiabatic overall.
+//! - Friction of the mixer (3 → 4): the compressible turbulent flat plate (Van Driest II,
+//!   [`crate::aero::friction`]) or the fully rough wall (Schlichting, *Boundary-Layer Theory*,
+//!   7th ed., eq. 21.29, c_f = (2.87 + 1.58 log10(L/k))^−2.5), whichever is larger, at the
+//!   segment's entry state; the burner's is the same law at the local state.
 
+use super::burner::{self, Marched};
 use super::control_volume::{equilibrium_exit, frozen_exit, ExitWarm};
 use super::gas::{at_area, Branch, Flow, Gas};
 use super::primary::PrimaryState;
 use super::{ArccError, ArccParams};
 use crate::aero::friction::{cf_compressible, reynolds_number};
+use crate::thermo::{equilibrium_hp, ElementBudget};
 
 /// H2 mass per kg of air at stoichiometry: 2 × 2.016 g per 31.998 g O2, O2 mass fraction
 /// 0.2314 in dry air.
 pub const STOICHIOMETRIC_H2_AIR: f64 = 0.029_16;
-/// Temperature of the injected and coolant hydrogen (K), after cooling the walls.
-const H2_INJECTION_T_K: f64 = 300.0;
+/// Temperature of the injected and coolant hydrogen (K) as supplied.
+const H2_INJECTION_T_K: f64 = burner::COOLANT_SUPPLY_T_K;
 
 /// Everything the duct needs besides the two unknowns.
 pub struct DuctInputs<'a> {
@@ -70,11 +75,12 @@ pub struct DuctSolution {
     pub strut_drag_n: f64,
     /// Wall friction over mixing and burning (N).
     pub friction_n: f64,
+    /// The burner's march: wall friction, wall heat, coolant and profile.
+    pub burner: Marched,
 }
 
-/// Skin-friction coefficient of a wall of length `length_m` under `f`, with blowing ratio
-/// `blowing`.
-fn cf(p: &ArccParams, f: &Flow, length_m: f64, blowing: f64) -> f64 {
+/// Skin-friction coefficient of a wall of length `length_m` under `f`.
+fn cf(p: &ArccParams, f: &Flow, length_m: f64) -> f64 {
     let props = f.props();
     let re = reynolds_number(props.density_kg_m3, f.v_m_s, length_m, f.t_k).max(1e3);
     let smooth = cf_compressible(re, f.mach(), f.t_k, p.wall_temperature_k);
@@ -83,20 +89,14 @@ fn cf(p: &ArccParams, f: &Flow, length_m: f64, blowing: f64) -> f64 {
     } else {
         0.0
     };
-    let cf0 = smooth.max(rough);
-    if blowing > 0.0 {
-        let b = blowing / (0.5 * cf0);
-        cf0 * (1.0 + b).ln() / b
-    } else {
-        cf0
-    }
+    smooth.max(rough)
 }
 
-/// The friction force of a duct segment (N) and its wall area (m²).
-fn friction(p: &ArccParams, f: &Flow, length_m: f64, blowing: f64) -> (f64, f64) {
+/// The friction force of a duct segment (N).
+fn friction(p: &ArccParams, f: &Flow, length_m: f64) -> f64 {
     let wall = 2.0 * (p.capture_width_m + p.capture_height_m) * length_m;
     let q = 0.5 * f.props().density_kg_m3 * f.v_m_s * f.v_m_s;
-    (cf(p, f, length_m, blowing) * q * wall, wall)
+    cf(p, f, length_m) * q * wall
 }
 
 /// The duct for `air_kg_s` of air at total pressure `air_p0_pa` (ahead of the struts), with
@@ -176,7 +176,7 @@ pub fn solve(
     let air_3 = air_rest.isentropic_to(p3)?;
     // Mixing 3 → 4.
     let mdot4 = primary_3.mass_flow_kg_s + air_3.mass_flow_kg_s;
-    let (f_mix, _) = friction(p, &air_3, p.mixing_length_m, 0.0);
+    let f_mix = friction(p, &air_3, p.mixing_length_m);
     let i4 =
         p3 * area + primary_3.mass_flow_kg_s * primary_3.v_m_s + air_3.mass_flow_kg_s * air_3.v_m_s
             - f_mix;
@@ -196,20 +196,36 @@ pub fn solve(
     let h2_excess = d.primary.mass_flow_kg_s * (1.0 - of / 7.937).max(0.0) / (1.0 + of);
     let duct_fuel = fuel_scale
         * (d.duct_equivalence_ratio * STOICHIOMETRIC_H2_AIR * air_kg_s - h2_excess).max(0.0);
-    let mixed_props = mixed_4.props();
-    let (f_burn, wall) = friction(
-        p,
-        &mixed_4,
-        p.combustor_length_m,
-        p.transpiration_blowing_ratio,
-    );
-    let coolant = p.transpiration_blowing_ratio * mixed_props.density_kg_m3 * mixed_4.v_m_s * wall;
-    let injected = duct_fuel + coolant;
-    let mdot5 = mdot4 + injected;
     let h_h2 = d.hydrogen.at(H2_INJECTION_T_K, 1e5).enthalpy_j_kg;
-    let h5 = (mdot4 * h4 + injected * h_h2) / mdot5;
-    let i5 = mixed_4.impulse_n(area) - f_burn;
-    let unburnt = Gas::blend(&gas4, mdot4, &d.hydrogen, injected);
+    // The duct fuel joins at the head (no axial momentum): ṁ, I and H conserved, frozen.
+    let head_kg_s = mdot4 + duct_fuel;
+    let h_head = (mdot4 * h4 + duct_fuel * h_h2) / head_kg_s;
+    let gas_head = Gas::blend(&gas4, mdot4, &d.hydrogen, duct_fuel);
+    let head = if duct_fuel > 0.0 {
+        let i = mixed_4.impulse_n(area);
+        frozen_exit(&gas_head, head_kg_s, i, h_head, area, branch, mixed_4.t_k)?.flow
+    } else {
+        mixed_4
+    };
+    // The products of the head mixture: its equilibrium at the head's static h and p.
+    let elements = ElementBudget::from_moles_per_kg(gas_head.moles_per_kg());
+    let h_static = h_head - 0.5 * head.v_m_s * head.v_m_s;
+    let products = equilibrium_hp(&elements, h_static, head.p_pa, warm.products.as_ref())
+        .or_else(|_| equilibrium_hp(&elements, h_static, head.p_pa, None))
+        .map_err(|source| ArccError::Thermo {
+            what: "burner products",
+            source,
+        })?;
+    let products_gas = Gas::new(products.moles_per_kg);
+    warm.products = Some(products);
+    let marched = burner::march(p, &head, &products_gas, &d.hydrogen, area)?;
+    // The exit: the head stream and the coolant (at its supply enthalpy: the wall heat came
+    // back with it) in equilibrium, with the marched wall friction.
+    let coolant = marched.coolant_kg_s;
+    let mdot5 = head_kg_s + coolant;
+    let h5 = (head_kg_s * h_head + coolant * h_h2) / mdot5;
+    let i5 = head.impulse_n(area) - marched.friction_n;
+    let unburnt = Gas::blend(&gas_head, head_kg_s, &d.hydrogen, coolant);
     let (burned, _) = equilibrium_exit(&unburnt, mdot5, i5, h5, area, branch, warm)?;
     Ok(DuctSolution {
         air_1,
@@ -222,6 +238,7 @@ pub fn solve(
         duct_fuel_kg_s: duct_fuel,
         coolant_kg_s: coolant,
         strut_drag_n: strut_drag,
-        friction_n: f_mix + f_burn,
+        friction_n: f_mix + marched.friction_n,
+        burner: marched,
     })
 }

@@ -17,6 +17,7 @@
 //! and the inlet's suction are in it, and eq. 2.2.4 (ṁ5 V_e − ṁ1 V1) is its matched-exit
 //! limit. The forebody ahead of station 1 is the aerodynamics' (docs/interfaces.md).
 
+pub mod burner;
 pub mod control_volume;
 pub mod cycle;
 pub mod duct;
@@ -30,7 +31,7 @@ pub mod primary;
 mod rocket_phase;
 
 pub use error::ArccError;
-pub use outputs::{ArccOutputs, Station};
+pub use outputs::{ArccOutputs, BurnerReport, Station};
 pub use params::ArccParams;
 
 use crate::constants::G0_M_S2;
@@ -275,7 +276,24 @@ impl ArccEngine {
             Station::of("5", &c.duct.burned_5, a1),
             Station::of("e", &nz.exit, nz.exit_area_m2),
         ];
+        let (b, b5) = (&c.duct.burner, &c.duct.burned_5);
+        let theta = p.heat_release_shape;
+        let burner = BurnerReport {
+            wall_heat_w: b.wall_heat_w,
+            coolant_kg_s: b.coolant_kg_s,
+            coolant_fraction: b.coolant_kg_s / b5.mass_flow_kg_s,
+            duct_fuel_kg_s: c.duct.duct_fuel_kg_s,
+            friction_n: b.friction_n,
+            half_heat_x_m: p.combustor_length_m / (1.0 + theta),
+            profile: b.profile,
+            frozen_minus_equilibrium: [
+                b.exit.t_k / b5.t_k - 1.0,
+                b.exit.p_pa / b5.p_pa - 1.0,
+                b.exit_v_m_s / b5.v_m_s - 1.0,
+            ],
+        };
         Ok(ArccOutputs {
+            burner,
             thrust_axial_n: thrust,
             thrust_normal_n: nz.ramp_normal_n,
             thrust_moment_nm: thrust * p.thrust_offset_m + nz.ramp_moment_nm,

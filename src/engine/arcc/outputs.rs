@@ -106,6 +106,29 @@ pub struct ArccOutputs {
     pub capture_eq_2_3_4_kg_s: f64,
     /// Stations 1, 2 (air, rocket), 3 (air, rocket), 4, 5, e.
     pub stations: [Station; 8],
+    /// The burner's march 4 → 5 (docs/engine.md): wall heat, coolant, profile, frozen exit.
+    pub burner: BurnerReport,
+}
+
+/// The burner's march as reported.
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+pub struct BurnerReport {
+    /// Heat through the burner wall into the transpiration coolant, returned with it (W).
+    pub wall_heat_w: f64,
+    /// Transpiration coolant (kg/s), in `lh2_flow_kg_s`.
+    pub coolant_kg_s: f64,
+    /// Coolant over the burner's exit flow.
+    pub coolant_fraction: f64,
+    /// Duct fuel injected at the burner head (kg/s).
+    pub duct_fuel_kg_s: f64,
+    /// Burner wall friction (N), in `wall_friction_n`.
+    pub friction_n: f64,
+    /// Where half the heat is released (m from the head): χ = 1/(1 + θ).
+    pub half_heat_x_m: f64,
+    /// The marched profile (frozen composition at the local mixing efficiency).
+    pub profile: [super::burner::ProfilePoint; 6],
+    /// The marched frozen exit's T, p and V over the equilibrium exit's, less 1.
+    pub frozen_minus_equilibrium: [f64; 3],
 }
 
 impl ArccOutputs {
@@ -154,6 +177,7 @@ impl ArccOutputs {
             ramp_axial_n: 0.0,
             capture_eq_2_3_4_kg_s: 0.0,
             stations: Default::default(),
+            burner: BurnerReport::default(),
         }
     }
 }

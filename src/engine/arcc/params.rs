@@ -10,6 +10,10 @@
 use crate::validation::{require, InvalidValue};
 use serde::{Deserialize, Serialize};
 
+/// Smallest heat-release shape θ: 1 is the linear release η = χ (Heiser & Pratt's range 1–10).
+pub const HEAT_RELEASE_SHAPE_MIN: f64 = 1.0;
+/// Largest heat-release shape θ: 10, nearly all the heat at the head.
+pub const HEAT_RELEASE_SHAPE_MAX: f64 = 10.0;
 /// Largest A_e/A* the rockets' table is built for: at 400 the shifting-equilibrium exhaust of
 /// O/F 3–8 at 10 bar stays above the species data's 200 K.
 pub const MAX_TOTAL_AREA_RATIO: f64 = 400.0;
@@ -62,10 +66,11 @@ pub struct ArccParams {
     pub wall_roughness_m: f64,
     /// Duct wall temperature (K). 1000 K: a hydrogen-cooled wall.
     pub wall_temperature_k: f64,
-    /// Transpiration blowing ratio F = (ρv)_wall/(ρu)_edge of the hydrogen coolant through the
-    /// combustor walls. 0.001: the low end of the range in Kays & Crawford, *Convective Heat
-    /// and Mass Transfer* (4th ed., §11-4), enough to halve the heat flux.
-    pub transpiration_blowing_ratio: f64,
+    /// The burner's heat-release shape θ of the mixing efficiency η(χ) = θχ/(1 + (θ−1)χ)
+    /// (Heiser & Pratt 1994, §6.4; [`super::burner`]), within [`HEAT_RELEASE_SHAPE_MIN`] and
+    /// [`HEAT_RELEASE_SHAPE_MAX`]. 5: front-loaded as the rockets' plumes hold the flame at
+    /// the head, half the heat released in the first 1/(1 + θ) = 17 % of the length.
+    pub heat_release_shape: f64,
     /// Total-pressure recovery of the subsonic inlet (spillage and lip losses). 0.97.
     pub inlet_subsonic_recovery: f64,
     /// In supersonic flight below this dynamic pressure the duct takes no air and the engine is a
@@ -95,7 +100,7 @@ impl ArccParams {
         thrust_offset_m: 0.0,
         wall_roughness_m: 20e-6,
         wall_temperature_k: 1000.0,
-        transpiration_blowing_ratio: 0.001,
+        heat_release_shape: 5.0,
         inlet_subsonic_recovery: 0.97,
         airbreathing_q_min_pa: 1000.0,
     };
@@ -155,10 +160,6 @@ impl ArccParams {
             ("strut_drag_coefficient", self.strut_drag_coefficient),
             ("nozzle_ramp_angle_rad", self.nozzle_ramp_angle_rad),
             ("wall_roughness_m", self.wall_roughness_m),
-            (
-                "transpiration_blowing_ratio",
-                self.transpiration_blowing_ratio,
-            ),
             ("airbreathing_q_min_pa", self.airbreathing_q_min_pa),
         ];
         for (name, v) in non_negative {
@@ -188,6 +189,12 @@ impl ArccParams {
             self.strut_passage_area_m2(),
             self.strut_passage_area_m2() > 0.05 * self.duct_area_m2(),
             "the struts and rocket exits must leave at least 5 % of the duct to the air",
+        )?;
+        require(
+            "heat_release_shape",
+            self.heat_release_shape,
+            (HEAT_RELEASE_SHAPE_MIN..=HEAT_RELEASE_SHAPE_MAX).contains(&self.heat_release_shape),
+            "must be within 1..10",
         )?;
         require(
             "inlet_subsonic_recovery",
