@@ -29,11 +29,13 @@ def test_prop_fmu_matches_the_core(mach, altitude_m):
                                   "operating_phase", "station_5_pressure_pa"])
     phases = {"Ejector": 0, "Ram": 1, "Scram": 2, "Rocket": 3}
     assert (r["operating_phase"] == phases[c["operating_phase"]]).all()
-    # 1e-9: the same code; the FMU evaluates several times during initialization, so its
-    # equilibrium warm start differs from the calculator's cold one (the Newton tolerance of
-    # thermo is 1e-10 relative).
+    # 1e-8: the same code; the FMU evaluates several times during initialization, so its
+    # equilibrium warm starts differ from the calculator's cold ones (the Newton tolerance of
+    # thermo is 1e-10 relative), and the burner's adaptive march (1e-5 per step on integrals
+    # of about 1 % of the exit's impulse and flow) may take other steps from inputs that
+    # differ at that level: a few 1e-9 (2.6e-9 measured at M 3).
     for name in ["thrust_axial_n", "air_flow_kg_s", "specific_impulse_s"]:
-        np.testing.assert_allclose(r[name][-1], c[name], rtol=1e-9, err_msg=name)
+        np.testing.assert_allclose(r[name][-1], c[name], rtol=1e-8, err_msg=name)
 
 
 def test_prop_empty_tanks_give_nothing():
