@@ -5,14 +5,14 @@
 //! ([`super::control_volume::equilibrium_exit`]) on the marched integrals (see [`super::duct`]).
 //!
 //! - **Heat release** by the mixing efficiency of Heiser & Pratt (*Hypersonic Airbreathing
-//!   Propulsion*, 1994, §6.4, the burner's assumed distribution): η(χ) = θχ/(1 + (θ−1)χ),
+//!   Propulsion*, 1994, ch. 6, the burner's assumed distribution): η(χ) = θχ/(1 + (θ−1)χ),
 //!   χ = x/L, θ = [`ArccParams::heat_release_shape`]; η(1) = 1, the reaction complete at 5.
 //!   The stream at x is a frozen blend: (1 − η) of the head mixture U (the mixed flow 4 and
 //!   the duct fuel, injected at the head with no axial momentum, y = 0), η of its products B,
 //!   and the coolant so far as H2. B is the equilibrium (NASA RP-1311) of U's elements at the
 //!   head's static enthalpy and pressure. The heat term of the energy equation (eq. 2.4.1.23)
 //!   is the reaction at the local T from the thermo core's enthalpies,
-//!   −Σ hᵢ(T) dnᵢ/(cp T), plus the coolant's enthalpy (h_c − h0) dm/m/(cp T) (Shapiro eq. 8.7);
+//!   −Σ hᵢ(T) dnᵢ/(cp T), plus the coolant's enthalpy (h_c − h0) dm/m/(cp T) (Shapiro 1953, ch. 8);
 //!   W and γ = cp/(cp − R) of the blend give the drivers dW/W and dγ/γ, γ with its temperature
 //!   dependence ∂ln γ/∂ln T · d ln T (the influence coefficient of dT/T does not involve dγ/γ).
 //! - **Friction**: the compressible turbulent flat plate (Van Driest II) or the fully rough wall
@@ -50,7 +50,7 @@ pub const REL_TOL: f64 = 1e-5;
 /// The profile's stations, as fractions of the burner length.
 pub const PROFILE_FRACTIONS: [f64; 6] = [0.0, 0.1, 0.25, 0.5, 0.75, 1.0];
 
-/// The mixing efficiency η(χ) = θχ/(1 + (θ−1)χ) (Heiser & Pratt 1994, §6.4) and dη/dχ.
+/// The mixing efficiency η(χ) = θχ/(1 + (θ−1)χ) (Heiser & Pratt 1994, ch. 6) and dη/dχ.
 pub fn mixing_efficiency(theta: f64, chi: f64) -> (f64, f64) {
     let c = chi.clamp(0.0, 1.0);
     let d = 1.0 + (theta - 1.0) * c;

@@ -67,7 +67,7 @@ pub struct ArccParams {
     /// Duct wall temperature (K). 1000 K: a hydrogen-cooled wall.
     pub wall_temperature_k: f64,
     /// The burner's heat-release shape θ of the mixing efficiency η(χ) = θχ/(1 + (θ−1)χ)
-    /// (Heiser & Pratt 1994, §6.4; [`super::burner`]), within [`HEAT_RELEASE_SHAPE_MIN`] and
+    /// (Heiser & Pratt 1994, ch. 6; [`super::burner`]), within [`HEAT_RELEASE_SHAPE_MIN`] and
     /// [`HEAT_RELEASE_SHAPE_MAX`]. 5: front-loaded as the rockets' plumes hold the flame at
     /// the head, half the heat released in the first 1/(1 + θ) = 17 % of the length.
     pub heat_release_shape: f64,
