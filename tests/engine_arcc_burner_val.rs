@@ -116,15 +116,16 @@ fn prop_burner_march_balances_energy_with_wall_heat_and_coolant() {
 
 /// Heat beyond what the supersonic head can take (φ 0.8 at M 2.5, 1000 K): the march chokes
 /// inside the burner, well before its exit, and that is `ThermalChoke` with the margin
-/// −(1 − x*/L), not a NaN or a panic.
+/// −s (1 − x*/L), s = `burner::CHOKE_MARGIN_SCALE`, not a NaN or a panic.
 #[test]
 fn val_thermal_choking_inside_the_burner_is_a_phase_change() {
     let p = ArccParams::DEFAULT;
     let (h, b, area) = head(0.8, 2.5);
     match march_with(&p, &h, &b, &hydrogen(), area, true, burner::REL_TOL) {
         Err(ArccError::ThermalChoke { margin }) => {
-            eprintln!("chokes at x/L = {:.3} (margin {margin:.3})", 1.0 + margin);
-            assert!(margin < -0.1 && margin > -0.9, "margin {margin}");
+            let x_l = 1.0 + margin / burner::CHOKE_MARGIN_SCALE;
+            eprintln!("chokes at x/L = {x_l:.3} (margin {margin:.4})");
+            assert!(x_l > 0.1 && x_l < 0.9, "x/L {x_l}");
         }
         other => panic!("must choke inside the burner: {other:?}"),
     }

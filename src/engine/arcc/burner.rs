@@ -28,7 +28,8 @@
 //!   The wall heat returns to the stream with the coolant (regenerative): the duct is adiabatic
 //!   with the coolant counted at its supply enthalpy, Q_wall = ṁ_c Δh_c exactly.
 //! - **Thermal choking** at x < L ([`DuctEnd::Choked`]) is [`ArccError::ThermalChoke`] with the
-//!   margin −(1 − x*/L): negative, and zero as the choking point reaches the exit.
+//!   margin −[`CHOKE_MARGIN_SCALE`] (1 − x*/L): negative, and zero as the choking point reaches
+//!   the exit.
 
 use super::gas::{Flow, Gas};
 use super::{ArccError, ArccParams};
@@ -47,6 +48,11 @@ pub const PRANDTL: f64 = 0.7;
 /// state is the control volume's. 1e-5 on them is 1e-7 of the exit, and it takes about 40 %
 /// fewer rate evaluations than 1e-7 (docs/engine.md, cost).
 pub const REL_TOL: f64 = 1e-5;
+/// The margin of a march that chokes at x* < L is −this × (1 − x*/L): of the size of the exit
+/// control volume's margins (I − I*)/I, a few per cent, so that the closures' Brent iterations
+/// see one scale on either side of the limit. Unscaled, the ram closure took 16 duct solutions
+/// at M 4 instead of 11 (19.9M instructions against 12.8M).
+pub const CHOKE_MARGIN_SCALE: f64 = 0.05;
 /// The profile's stations, as fractions of the burner length.
 pub const PROFILE_FRACTIONS: [f64; 6] = [0.0, 0.1, 0.25, 0.5, 0.75, 1.0];
 
@@ -316,7 +322,7 @@ pub fn march_with(
         DuctEnd::Exit(e) => e,
         DuctEnd::Choked { x_m, .. } => {
             return Err(ArccError::ThermalChoke {
-                margin: -(1.0 - x_m / p.combustor_length_m).max(1e-12),
+                margin: -CHOKE_MARGIN_SCALE * (1.0 - x_m / p.combustor_length_m).max(1e-12),
             })
         }
     };
