@@ -42,14 +42,13 @@ use crate::constants::R_UNIVERSAL_J_MOL_K;
 use crate::numerics::{brent, RootError};
 use serde::Serialize;
 
-/// Width of the band `|1 − M²| <` this in which the approach to M = 1 is integrated in M².
-/// There x(M²) and the logarithms are smooth, so the approach takes few steps: 0.3 halves the
-/// rate evaluations to choking against 0.05 (about 170 instead of 300 for a Fanno duct at
-/// `rel_tol` 1e-6, measured), and still leaves the band to flows that are pushed toward M = 1.
+/// Width of the band `|1 − M²| <` this in which the approach to M = 1 is integrated in M², where
+/// x(M²) and the logarithms are smooth: 0.3 halves the rate evaluations to choking against 0.05
+/// (170 instead of 300 for a Fanno duct at `rel_tol` 1e-6, measured), for flows pushed to M = 1.
 pub const SONIC_BAND: f64 = 0.3;
-/// Most steps, accepted or not, before giving up: a smooth duct takes tens.
+/// Most steps, accepted or not, before giving up (a smooth duct takes tens); the smallest, as a
+/// fraction of the length (or of `|1 − M²|` in the sonic band). err = 0 steps up 5× (clamp).
 const MAX_STEPS: usize = 100_000;
-/// Smallest step, as a fraction of the duct length (or of `|1 − M²|` in the sonic band).
 const MIN_STEP_FRACTION: f64 = 1e-14;
 
 /// The flow state at one station of the duct.
@@ -116,8 +115,7 @@ impl DuctState {
     }
 }
 
-/// The start of an integration, against which the logarithms are taken back to values:
-/// `X = X0 exp(y − ln X0)`, so that a variable without drivers keeps its start value exactly.
+/// The start: the logarithms are taken back as `X = X0 exp(y − ln X0)`, exact without drivers.
 struct Frame {
     start: DuctState,
     logs: Vector,
@@ -162,7 +160,7 @@ pub trait DuctModel {
     /// The drivers (dA/A, heat, friction, dm/m, dW/W, dγ/γ) per metre at the state `s`.
     fn rates(&mut self, s: &DuctState) -> Drivers;
     /// Called with the start and each accepted station, in order (a profile's recorder).
-    fn accepted(&mut self, _s: &DuctState) {}
+    fn accepted(&mut self, _: &DuctState) {}
 }
 
 /// Any closure of the state is a model.
@@ -234,12 +232,7 @@ fn error_norm(error: &Vector, scale: &Vector, rel_tol: f64) -> f64 {
 }
 
 fn next_step(h: f64, err: f64) -> f64 {
-    let factor = if err == 0.0 {
-        5.0
-    } else {
-        (0.9 * err.powf(-0.2)).clamp(0.2, 5.0)
-    };
-    h * factor
+    h * (0.9 * err.powf(-0.2)).clamp(0.2, 5.0)
 }
 
 fn too_many(x_m: f64) -> GasdynError {
@@ -250,9 +243,9 @@ fn too_many(x_m: f64) -> GasdynError {
     })
 }
 
-/// Integrates the duct from `start` to `x_end_m` under `model`, with the relative accuracy
-/// `rel_tol` per step on each variable (see the module doc). Returns the exit state, or the
-/// choking point if M reaches 1 first. A start at M = 1 is choked at once.
+/// Integrates the duct from `start` to `x_end_m` under `model` to `rel_tol` per step on each
+/// variable (module doc): the exit state, or the choking point if M reaches 1 first (at once
+/// from a start at M = 1).
 pub fn integrate_duct(
     start: DuctState,
     x_end_m: f64,

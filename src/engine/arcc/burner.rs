@@ -34,6 +34,7 @@
 use super::gas::{Flow, Gas};
 use super::{ArccError, ArccParams};
 use crate::aero::friction::{cf_compressible, reynolds_number};
+use crate::constants::R_UNIVERSAL_J_MOL_K;
 use crate::gasdynamics::duct::{integrate_duct, DuctEnd, DuctModel, DuctState};
 use crate::gasdynamics::Drivers;
 use serde::Serialize;
@@ -55,6 +56,17 @@ pub const REL_TOL: f64 = 1e-5;
 pub const CHOKE_MARGIN_SCALE: f64 = 0.05;
 /// The profile's stations, as fractions of the burner length.
 pub const PROFILE_FRACTIONS: [f64; 6] = [0.0, 0.1, 0.25, 0.5, 0.75, 1.0];
+
+/// cp (J/(kg K)), h (J/kg) and dcp/dT (J/(kg K²)) of `g` at T without the entropy: the
+/// polynomials and T clamp of [`Gas::at`] (the march's inner loop).
+fn cp_h_dcp(g: &Gas, t_k: f64) -> (f64, f64, f64) {
+    let (a, t) = g.sums_at(t_k);
+    let cp = a[0] + t * (a[1] + t * (a[2] + t * (a[3] + t * a[4])));
+    let h = a[0] * t + t * t * (a[1] / 2.0 + t * (a[2] / 3.0 + t * (a[3] / 4.0 + t * a[4] / 5.0)));
+    let dcp = a[1] + t * (2.0 * a[2] + t * (3.0 * a[3] + t * 4.0 * a[4]));
+    let r = R_UNIVERSAL_J_MOL_K;
+    (r * cp, r * (h + a[5]), r * dcp)
+}
 
 /// The mixing efficiency η(χ) = θχ/(1 + (θ−1)χ) (Heiser & Pratt 1994, ch. 6) and dη/dχ.
 pub fn mixing_efficiency(theta: f64, chi: f64) -> (f64, f64) {
@@ -195,7 +207,7 @@ impl DuctModel for Burner<'_> {
         let (w, deta_m) = self.weights(s);
         let t = s.t_k;
         let gases = [&self.unburnt, &self.products, &self.h2];
-        let f = gases.map(|g| g.cp_h_dcp(t));
+        let f = gases.map(|g| cp_h_dcp(g, t));
         let rs = gases.map(|g| g.gas_constant_j_kg_k());
         let mix = |v: [f64; 3]| w[0] * v[0] + w[1] * v[1] + w[2] * v[2];
         let (cps, hs) = (f.map(|x| x.0), f.map(|x| x.1));
@@ -329,7 +341,7 @@ pub fn march_with(
     model.record(&exit);
     let (w, _) = model.weights(&exit);
     let gases = [&model.unburnt, &model.products, &model.h2];
-    let h_exit: f64 = (0..3).map(|i| w[i] * gases[i].cp_h_dcp(exit.t_k).1).sum();
+    let h_exit: f64 = (0..3).map(|i| w[i] * cp_h_dcp(gases[i], exit.t_k).1).sum();
     let impulse = |s: &DuctState| s.p_pa * area_m2 + s.mass_flow_kg_s * s.v_m_s;
     let coolant = (exit.mass_flow_kg_s - start.mass_flow_kg_s).max(0.0);
     Ok(Marched {

@@ -152,18 +152,10 @@ impl Gas {
         frozen_from_sums(self.n_sum, st.cp_r, st.h_rt, s_r, t, p_pa)
     }
 
-    /// cp (J/(kg K)), h (J/kg) and dcp/dT (J/(kg K²)) at T alone, without the entropy: the
-    /// burner march's inner loop (the same polynomials as [`Gas::at`], T clamped the same way).
-    pub fn cp_h_dcp(&self, t_k: f64) -> (f64, f64, f64) {
+    /// The mole-weighted NASA coefficient sums for T (K) clamped to the data, and that T.
+    pub(crate) fn sums_at(&self, t_k: f64) -> (&[f64; 7], f64) {
         let t = t_k.clamp(T_MIN_K, T_MAX_K);
-        let a = if t < T_MID_K { &self.low } else { &self.high };
-        let (t2, t3, t4) = (t * t, t * t * t, t * t * t * t);
-        let cp_r = a[0] + a[1] * t + a[2] * t2 + a[3] * t3 + a[4] * t4;
-        let h_rt =
-            a[0] + a[1] * t / 2.0 + a[2] * t2 / 3.0 + a[3] * t3 / 4.0 + a[4] * t4 / 5.0 + a[5] / t;
-        let dcp_r = a[1] + 2.0 * a[2] * t + 3.0 * a[3] * t2 + 4.0 * a[4] * t3;
-        let r = R_UNIVERSAL_J_MOL_K;
-        (r * cp_r, r * h_rt * t, r * dcp_r)
+        (if t < T_MID_K { &self.low } else { &self.high }, t)
     }
 
     /// The same properties summed species by species ([`crate::thermo::mixture`]): the
@@ -388,10 +380,7 @@ mod tests {
         for t in [70.0, 300.0, 999.0, 1000.0, 2500.0, 5900.0] {
             for p in [10.0, 1e5, 3e7] {
                 let (a, b) = (g.at(t, p), g.at_by_species(t, p));
-                let (cp, h, _) = g.cp_h_dcp(t);
                 for (x, y) in [
-                    (cp, b.cp_j_kg_k),
-                    (h, b.enthalpy_j_kg),
                     (a.cp_j_kg_k, b.cp_j_kg_k),
                     (a.enthalpy_j_kg, b.enthalpy_j_kg),
                     (a.entropy_j_kg_k, b.entropy_j_kg_k),
