@@ -83,8 +83,8 @@ fn val_burner_march_with_heat_only_is_the_control_volume() {
 
 /// The march with its wall: momentum I_head − I_exit is the friction (by construction), and
 /// its energy balance closes on the coolant at the supply enthalpy (the wall heat returns with
-/// it). Tolerance 1e-4 of the enthalpy flux scale ṁ·1 MJ/kg: the engine's march accuracy
-/// `burner::REL_TOL` = 1e-5 per step on T and V. The wall heat
+/// it). Tolerance 1e-5 of the enthalpy flux scale ṁ·1 MJ/kg: the engine's march accuracy
+/// `burner::REL_TOL` = 1e-7 per step on T and V, over tens of steps. The wall heat
 /// is ṁ_c (h_H2(T_w) − h_H2(T_s)) exactly.
 #[test]
 fn prop_burner_march_balances_energy_with_wall_heat_and_coolant() {
@@ -100,7 +100,7 @@ fn prop_burner_march_balances_energy_with_wall_heat_and_coolant() {
         let e_out = (h.mass_flow_kg_s + m.coolant_kg_s) * m.exit_total_enthalpy_j_kg;
         let scale = h.mass_flow_kg_s * 1e6;
         assert!(
-            (e_out - e_in).abs() < 1e-4 * scale,
+            (e_out - e_in).abs() < 1e-5 * scale,
             "phi {phi} M {mach}: energy {e_out} vs {e_in}"
         );
         assert!((m.wall_heat_w - m.coolant_kg_s * (h_w - h_s)).abs() <= 1e-12 * m.wall_heat_w);

@@ -259,11 +259,11 @@ fn prop_duct_conserves_mass_momentum_energy_and_elements() {
             (e_out - e_in).abs() < 1e-9 * e_in.abs().max(m4 * 1e6),
             "M {mach}: energy {e_out} vs {e_in}"
         );
-        // The march's own frozen exit closes the same balance to its accuracy (1e-5 per step
-        // on T and V, so 1e-4 of the flux scale ṁ·1 MJ/kg).
+        // The march's own frozen exit closes the same balance to its accuracy (1e-7 per step
+        // on T and V over tens of steps: 1e-5 of the flux scale ṁ·1 MJ/kg).
         let e_march = s.burned_5.mass_flow_kg_s * s.burner.exit_total_enthalpy_j_kg;
         assert!(
-            (e_march - e_in).abs() < 1e-4 * m4 * 1e6,
+            (e_march - e_in).abs() < 1e-5 * m4 * 1e6,
             "M {mach}: marched energy {e_march} vs {e_in}"
         );
         eprintln!(

@@ -31,9 +31,9 @@ def test_prop_fmu_matches_the_core(mach, altitude_m):
     assert (r["operating_phase"] == phases[c["operating_phase"]]).all()
     # 1e-8: the same code; the FMU evaluates several times during initialization, so its
     # equilibrium warm starts differ from the calculator's cold ones (the Newton tolerance of
-    # thermo is 1e-10 relative), and the burner's adaptive march (1e-5 per step on integrals
+    # thermo is 1e-10 relative), and the burner's adaptive march (1e-7 per step on integrals
     # of about 1 % of the exit's impulse and flow) may take other steps from inputs that
-    # differ at that level: a few 1e-9 (2.6e-9 measured at M 3).
+    # differ at that level: 1.2e-9 measured at M 3.
     for name in ["thrust_axial_n", "air_flow_kg_s", "specific_impulse_s"]:
         np.testing.assert_allclose(r[name][-1], c[name], rtol=1e-8, err_msg=name)
 

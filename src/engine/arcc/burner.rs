@@ -46,9 +46,11 @@ pub const COOLANT_SUPPLY_T_K: f64 = 300.0;
 pub const PRANDTL: f64 = 0.7;
 /// The engine's march accuracy per step on each logarithm. The march supplies the friction and
 /// the coolant, each about 1 % of the exit's impulse and mass flow, and the profile; the exit
-/// state is the control volume's. 1e-5 on them is 1e-7 of the exit, and it takes about 40 %
-/// fewer rate evaluations than 1e-7 (docs/engine.md, cost).
-pub const REL_TOL: f64 = 1e-5;
+/// state is the control volume's. The adaptive steps make the integrals piecewise smooth in the
+/// inputs at about this tolerance times 1 %, which the closures' root-finds see: at 1e-5 the
+/// FMU and the calculator (warm and cold starts) differed by 5e-7 in thrust at sea level, at
+/// 1e-7 by 1e-9 (1e-8 costs 8 % more again for 1e-9 as well).
+pub const REL_TOL: f64 = 1e-7;
 /// The margin of a march that chokes at x* < L is −this × (1 − x*/L): of the size of the exit
 /// control volume's margins (I − I*)/I, a few per cent, so that the closures' Brent iterations
 /// see one scale on either side of the limit. Unscaled, the ram closure took 16 duct solutions
