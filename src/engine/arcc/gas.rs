@@ -152,6 +152,12 @@ impl Gas {
         frozen_from_sums(self.n_sum, st.cp_r, st.h_rt, s_r, t, p_pa)
     }
 
+    /// The mole-weighted NASA coefficient sums for T (K) clamped to the data, and that T.
+    pub(crate) fn sums_at(&self, t_k: f64) -> (&[f64; 7], f64) {
+        let t = t_k.clamp(T_MIN_K, T_MAX_K);
+        (if t < T_MID_K { &self.low } else { &self.high }, t)
+    }
+
     /// The same properties summed species by species ([`crate::thermo::mixture`]): the
     /// reference [`Gas::at`] is checked against.
     pub fn at_by_species(&self, t_k: f64, p_pa: f64) -> FrozenProperties {
