@@ -11,7 +11,6 @@
 //! blended over `4 ≤ M ≤ 6`. Lift and drag are `CL = CN cos α − CA sin α`,
 //! `CD = CN sin α + CA cos α`.
 
-use super::panels::nozzle_open;
 use super::vehicle::{Planform, Vehicle};
 use super::{friction, hypersonic, jet, ramp_c1, smoothstep, subsonic, supersonic};
 use super::{AeroError, FlightCondition};
@@ -259,10 +258,9 @@ impl Aerodynamics {
         }
     }
 
-    /// Jet interference on the nozzle ramp.
-    fn jet(&self, c: &FlightCondition) -> Part {
-        let (theta_j, weight) =
-            jet::jet_boundary_angle(c.nozzle_exit_pressure_ratio, c.nozzle_exit_mach);
+    /// Jet interference on the nozzle ramp, for the plume's boundary angle and fade-in weight
+    /// `(theta_j, weight)` ([`jet::jet_boundary_angle`]).
+    fn jet(&self, c: &FlightCondition, (theta_j, weight): (f64, f64)) -> Part {
         if weight == 0.0 {
             return Part::default();
         }
@@ -284,8 +282,10 @@ impl Aerodynamics {
         let v = &self.vehicle;
         let p = &self.planform;
         let (m, a, d) = (c.mach, c.alpha_rad, c.elevon_rad);
-        let pr = self.pressure(m, a, d, nozzle_open(c));
-        let jet = self.jet(c);
+        let plume = jet::jet_boundary_angle(c.nozzle_exit_pressure_ratio, c.nozzle_exit_mach);
+        // The nozzle band carries the free stream only where no jet covers it (`panels`).
+        let pr = self.pressure(m, a, d, 1.0 - plume.1);
+        let jet = self.jet(c, plume);
         let te = c.ambient_temperature_k;
         let tw = friction::wall_temperature_k(te, m, v.wall_temperature_max_k);
         let cf = friction::cf_compressible(c.reynolds_number, m, te, tw);

@@ -63,13 +63,6 @@ impl PanelLoads {
     }
 }
 
-/// Share of the nozzle band that no jet covers at `c`: 1 − the plume's fade-in weight
-/// ([`super::panels`]).
-#[inline]
-pub(super) fn nozzle_open(c: &FlightCondition) -> f64 {
-    1.0 - jet::jet_boundary_angle(c.nozzle_exit_pressure_ratio, c.nozzle_exit_mach).1
-}
-
 impl Aerodynamics {
     /// Hypersonic panels (exact oblique shock / Prandtl–Meyer), at `mach > 1`, one by one. The
     /// upper surface carries the body's thickness as a ridge, its forward half inclined +δ_t
@@ -138,6 +131,7 @@ impl Aerodynamics {
                 "the hypersonic panels need supersonic flow",
             ));
         }
-        Ok(self.panels(c.mach, c.alpha_rad, c.elevon_rad, nozzle_open(c)))
+        let (_, weight) = jet::jet_boundary_angle(c.nozzle_exit_pressure_ratio, c.nozzle_exit_mach);
+        Ok(self.panels(c.mach, c.alpha_rad, c.elevon_rad, 1.0 - weight))
     }
 }
