@@ -193,26 +193,25 @@ pub fn equilibrium_exit(
     // there may round below zero: the exit is then sonic.
     hints.sonic_speed_m_s = Some(v_s);
     let tol = 1e-12 * v_top;
-    // Near the previous exit speed when it lies on this branch (a few flux evaluations), else
-    // over the whole branch.
-    let near = hints
-        .exit_speed_m_s
-        .filter(|v| *v > lo && *v < hi)
-        .and_then(|g| {
-            crate::numerics::brent_near(|v| flux(v, warm), g, 1e-4 * g, lo, hi, tol, 200).ok()
-        });
-    let found = match near {
-        Some(root) => Ok(root),
-        None => crate::numerics::brent(|v| flux(v, warm), lo, hi, tol, 200),
-    };
-    let v = match found {
-        // A closure that asks for choking (the ram phase) lands within its tolerance of the
-        // sonic point, where the two roots move as the square root of the margin: 1e-9 of
-        // total pressure moved the exit speed by 3e-5 and the thrust by 1.3e-6. Below
-        // `SONIC_SNAP_MARGIN` the exit is the sonic point itself.
-        _ if margin < SONIC_SNAP_MARGIN => v_s,
-        Ok(root) => root.x,
-        Err(e) => return Err(e.into()),
+    // A closure that asks for choking (the ram phase) lands within its tolerance of the sonic
+    // point, where the two roots move as the square root of the margin: 1e-9 of total
+    // pressure moved the exit speed by 3e-5 and the thrust by 1.3e-6. Below
+    // `SONIC_SNAP_MARGIN` the exit is the sonic point itself, and no root is sought.
+    let v = if margin < SONIC_SNAP_MARGIN {
+        v_s
+    } else {
+        // Near the previous exit speed when it lies on this branch (a few flux evaluations),
+        // else over the whole branch.
+        let near = hints
+            .exit_speed_m_s
+            .filter(|v| *v > lo && *v < hi)
+            .and_then(|g| {
+                crate::numerics::brent_near(|v| flux(v, warm), g, 1e-4 * g, lo, hi, tol, 200).ok()
+            });
+        match near {
+            Some(root) => root.x,
+            None => crate::numerics::brent(|v| flux(v, warm), lo, hi, tol, 200)?.x,
+        }
     };
     hints.exit_speed_m_s = Some(v);
     let s = state(v, warm)?;
