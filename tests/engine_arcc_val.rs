@@ -7,6 +7,9 @@ use arcc::engine::arcc::{inlet, ArccInputs, Warm};
 use arcc::engine::{ArccEngine, ArccParams, OperatingPhase};
 use arcc::thermo::{rocket_performance, RocketInput};
 
+#[path = "common/shock.rs"]
+mod shock;
+
 fn inputs(mach: f64, p_pa: f64, t_k: f64) -> ArccInputs {
     ArccInputs {
         mach,
@@ -41,21 +44,7 @@ fn val_capture_eq_2_3_4_is_oblique_shock_continuity() {
             .unwrap_or_else(|| panic!("M {mach}: no attached ramp shock"));
         let delta = p.ramp_angle_rad + fs.alpha_rad;
         // θ(β) from NACA 1135 eq. 139; weak root by bisection between the Mach angle and 60°.
-        let theta = |b: f64| {
-            (2.0 / b.tan() * (mach * mach * b.sin().powi(2) - 1.0)
-                / (mach * mach * (g + (2.0 * b).cos()) + 2.0))
-                .atan()
-        };
-        let (mut lo, mut hi) = ((1.0 / mach).asin(), 60f64.to_radians());
-        for _ in 0..200 {
-            let mid = 0.5 * (lo + hi);
-            if theta(mid) < delta {
-                lo = mid
-            } else {
-                hi = mid
-            }
-        }
-        let beta = 0.5 * (lo + hi);
+        let beta = shock::weak_shock_angle(mach, delta, g);
         let mn = mach * beta.sin();
         let rho_ratio = (g + 1.0) * mn * mn / ((g - 1.0) * mn * mn + 2.0);
         let v_ratio = beta.cos() / (beta - delta).cos();

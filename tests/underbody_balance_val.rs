@@ -35,26 +35,9 @@ use arcc::atmosphere::{altitude_for_dynamic_pressure, ussa1976};
 use arcc::engine::arcc::{inlet, ArccInputs, Warm};
 use arcc::engine::{ArccEngine, ArccParams, OperatingPhase};
 
-/// The weak oblique-shock angle σ for deflection `delta` at `mach` in a gas of ratio of
-/// specific heats `g`: NACA 1135 eq. 139 solved by bisection between the Mach angle and 60°,
-/// to the last bit.
-fn weak_shock_angle(mach: f64, delta: f64, g: f64) -> f64 {
-    let theta = |b: f64| {
-        (2.0 / b.tan() * (mach * mach * b.sin().powi(2) - 1.0)
-            / (mach * mach * (g + (2.0 * b).cos()) + 2.0))
-            .atan()
-    };
-    let (mut lo, mut hi) = ((1.0 / mach).asin(), 60f64.to_radians());
-    for _ in 0..200 {
-        let mid = 0.5 * (lo + hi);
-        if theta(mid) < delta {
-            lo = mid
-        } else {
-            hi = mid
-        }
-    }
-    0.5 * (lo + hi)
-}
+#[path = "common/shock.rs"]
+mod shock;
+use shock::weak_shock_angle;
 
 /// One flight state, both FMUs' cores, and the balance.
 struct Balance {
