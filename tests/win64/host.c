@@ -13,6 +13,8 @@
 #include <stdlib.h>
 #include <windows.h>
 
+#include "dll.h"
+
 typedef void *fmi2Component;
 typedef unsigned int fmi2ValueReference;
 typedef double fmi2Real;
@@ -49,26 +51,6 @@ static void logger(void *env, const char *name, fmi2Status status, const char *c
     vfprintf(stderr, message, args);
     fputc('\n', stderr);
     va_end(args);
-}
-
-typedef void (*Function)(void);
-
-/* The function `name` of the DLL, cast through the generic function type. */
-static Function need(HMODULE lib, const char *name) {
-    FARPROC f = GetProcAddress(lib, name);
-    if (!f) {
-        fprintf(stderr, "missing symbol %s\n", name);
-        exit(3);
-    }
-    return (Function)(void *)f;
-}
-
-static int check(fmi2Status s, const char *what) {
-    if (s > 1) { /* worse than fmi2Warning */
-        fprintf(stderr, "%s returned status %d\n", what, s);
-        exit(4);
-    }
-    return s;
 }
 
 int main(int argc, char **argv) {

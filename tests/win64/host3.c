@@ -23,6 +23,8 @@
 #include <string.h>
 #include <windows.h>
 
+#include "dll.h"
+
 typedef void *fmi3Instance;
 typedef void *fmi3InstanceEnvironment;
 typedef const char *fmi3String;
@@ -63,25 +65,6 @@ static void log_message(fmi3InstanceEnvironment env, fmi3Status status, fmi3Stri
                         fmi3String message) {
     fprintf(stderr, "[%s %d %s] %s\n", (const char *)env, status, category ? category : "",
             message ? message : "");
-}
-
-typedef void (*Function)(void);
-
-/* The function `name` of the DLL, cast through the generic function type. */
-static Function need(HMODULE lib, const char *name) {
-    FARPROC f = GetProcAddress(lib, name);
-    if (!f) {
-        fprintf(stderr, "missing symbol %s\n", name);
-        exit(3);
-    }
-    return (Function)(void *)f;
-}
-
-static void check(fmi3Status s, const char *what) {
-    if (s > 1) { /* worse than fmi3Warning */
-        fprintf(stderr, "%s returned status %d\n", what, s);
-        exit(4);
-    }
 }
 
 /* The start values and inputs of the command line, `inputs_only` for the iVR=VALUE ones. */
