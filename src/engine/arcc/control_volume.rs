@@ -117,6 +117,21 @@ pub fn frozen_exit(
     })
 }
 
+/// The equilibrium of `elements` at (h, p), started from `warm` when given and cold if that
+/// fails (a warm start from a far state can fail where a cold start converges); `what` names
+/// the state in the error.
+pub(super) fn equilibrium_warm_or_cold(
+    elements: &ElementBudget,
+    h_j_kg: f64,
+    p_pa: f64,
+    warm: Option<&EquilibriumState>,
+    what: &'static str,
+) -> Result<EquilibriumState, ArccError> {
+    equilibrium_hp(elements, h_j_kg, p_pa, warm)
+        .or_else(|_| equilibrium_hp(elements, h_j_kg, p_pa, None))
+        .map_err(|source| ArccError::Thermo { what, source })
+}
+
 /// The equilibrium exit of the unburnt mixture `unburnt` (its element budget) with mass flow
 /// `mdot`, impulse `impulse_n` and total enthalpy `h0` through `area_m2`, on `branch`.
 ///
@@ -142,13 +157,8 @@ pub fn equilibrium_exit(
     let state = |v: f64, warm: &mut Option<EquilibriumState>| {
         let p = (impulse_n - mdot * v) / area_m2;
         let h = h0 - 0.5 * v * v;
-        // A warm start from a far state can fail where a cold start converges.
-        let s = equilibrium_hp(&elements, h, p, warm.as_ref())
-            .or_else(|_| equilibrium_hp(&elements, h, p, None))
-            .map_err(|source| ArccError::Thermo {
-                what: "burner exit equilibrium",
-                source,
-            })?;
+        let s =
+            equilibrium_warm_or_cold(&elements, h, p, warm.as_ref(), "burner exit equilibrium")?;
         *warm = Some(s.clone());
         Ok::<_, ArccError>(s)
     };

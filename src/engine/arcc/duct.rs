@@ -21,18 +21,16 @@
 //!   segment's entry state; the burner's is the same law at the local state.
 
 use super::burner::{self, Marched};
-use super::control_volume::{equilibrium_exit, frozen_exit, ExitWarm};
+use super::control_volume::{equilibrium_exit, equilibrium_warm_or_cold, frozen_exit, ExitWarm};
 use super::gas::{at_area, Branch, Flow, Gas};
 use super::primary::PrimaryState;
 use super::{ArccError, ArccParams};
 use crate::aero::friction::{cf_compressible, reynolds_number};
-use crate::thermo::{equilibrium_hp, ElementBudget};
+use crate::thermo::ElementBudget;
 
 /// H2 mass per kg of air at stoichiometry: 2 × 2.016 g per 31.998 g O2, O2 mass fraction
 /// 0.2314 in dry air.
 pub const STOICHIOMETRIC_H2_AIR: f64 = 0.029_16;
-/// Temperature of the injected and coolant hydrogen (K) as supplied.
-const H2_INJECTION_T_K: f64 = burner::COOLANT_SUPPLY_T_K;
 
 /// Everything the duct needs besides the two unknowns.
 pub struct DuctInputs<'a> {
@@ -196,7 +194,7 @@ pub fn solve(
     let h2_excess = d.primary.mass_flow_kg_s * (1.0 - of / 7.937).max(0.0) / (1.0 + of);
     let duct_fuel = fuel_scale
         * (d.duct_equivalence_ratio * STOICHIOMETRIC_H2_AIR * air_kg_s - h2_excess).max(0.0);
-    let h_h2 = d.hydrogen.at(H2_INJECTION_T_K, 1e5).enthalpy_j_kg;
+    let h_h2 = d.hydrogen.at(burner::COOLANT_SUPPLY_T_K, 1e5).enthalpy_j_kg;
     // The duct fuel joins at the head (no axial momentum): ṁ, I and H conserved, frozen.
     let head_kg_s = mdot4 + duct_fuel;
     let h_head = (mdot4 * h4 + duct_fuel * h_h2) / head_kg_s;
@@ -210,12 +208,13 @@ pub fn solve(
     // The products of the head mixture: its equilibrium at the head's static h and p.
     let elements = ElementBudget::from_moles_per_kg(gas_head.moles_per_kg());
     let h_static = h_head - 0.5 * head.v_m_s * head.v_m_s;
-    let products = equilibrium_hp(&elements, h_static, head.p_pa, warm.products.as_ref())
-        .or_else(|_| equilibrium_hp(&elements, h_static, head.p_pa, None))
-        .map_err(|source| ArccError::Thermo {
-            what: "burner products",
-            source,
-        })?;
+    let products = equilibrium_warm_or_cold(
+        &elements,
+        h_static,
+        head.p_pa,
+        warm.products.as_ref(),
+        "burner products",
+    )?;
     let products_gas = Gas::new(products.moles_per_kg);
     warm.products = Some(products);
     let marched = burner::march(p, &head, &products_gas, &d.hydrogen, area)?;
