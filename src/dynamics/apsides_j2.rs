@@ -55,6 +55,62 @@ pub fn published(r: [f64; 3], v: [f64; 3], osculating: (f64, f64), j2_enabled: b
     j2_apsides(&Vector3::from(r), &Vector3::from(v)).unwrap_or(osc)
 }
 
+/// Relative change of the orbit's energy (kinetic plus point-mass and J2 potential) or of its
+/// polar angular momentum h_z (over |h|) within which [`FreeOrbit::published`] keeps the J2
+/// apsides it propagated last. Both are constants of the free motion in the axisymmetric J2
+/// field (Vallado, *Fundamentals of Astrodynamics and Applications*, 4th ed., §9.6), so a
+/// state that keeps them to 1e-10 (the vehicle's own integration holds them to about 1e-14 a
+/// step) is on the same free orbit, whose lowest and highest altitude over the next
+/// revolution differ from the last propagation's only by the secular drift over the time
+/// between (metres per revolution) and the method's 20 m. Thrust and drag change them: a
+/// burn recomputes at every output, the coast at 120–400 km about once a second of flight.
+pub const SAME_FREE_ORBIT_REL: f64 = 1e-10;
+
+/// [`published`] with the last propagation kept while the orbit stays the same free orbit
+/// ([`SAME_FREE_ORBIT_REL`]): one revolution of 256 gravity evaluations per output made the
+/// coast to apoapsis (130 000 macro steps) cost about 1.3 s of an ascent's 7 s. The kept
+/// value is a cache, not state: two `FreeOrbit`s always compare equal.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct FreeOrbit {
+    /// Energy (J/kg), h_z and |h| (m²/s) of the state propagated last, and its apsides.
+    last: Option<(f64, f64, f64, J2Apsides)>,
+}
+
+impl PartialEq for FreeOrbit {
+    fn eq(&self, _: &Self) -> bool {
+        true
+    }
+}
+
+impl FreeOrbit {
+    /// [`published`] for the state (r, v), reusing the last propagation when the orbit is
+    /// the same free orbit.
+    pub fn published(
+        &mut self,
+        r: [f64; 3],
+        v: [f64; 3],
+        osculating: (f64, f64),
+        j2_enabled: bool,
+    ) -> J2Apsides {
+        if !j2_enabled || osculating.0 <= PROPAGATE_ABOVE_PERIAPSIS_M {
+            self.last = None;
+            return published(r, v, osculating, j2_enabled);
+        }
+        let (rv, vv) = (Vector3::from(r), Vector3::from(v));
+        let energy = 0.5 * vv.norm_squared() + super::gravity::potential(&rv, true);
+        let h = rv.cross(&vv);
+        if let Some((e0, hz0, hn0, kept)) = self.last {
+            let tol = SAME_FREE_ORBIT_REL;
+            if (energy - e0).abs() <= tol * e0.abs() && (h.z - hz0).abs() <= tol * hn0 {
+                return kept;
+            }
+        }
+        let apsides = published(r, v, osculating, j2_enabled);
+        self.last = Some((energy, h.z, h.norm(), apsides));
+        apsides
+    }
+}
+
 /// The J2 apsides of the state (r, v) (ECI, m and m/s), or `None` for an open orbit (no
 /// revolution to propagate).
 pub fn j2_apsides(r: &Vector3<f64>, v: &Vector3<f64>) -> Option<J2Apsides> {
@@ -169,6 +225,43 @@ mod tests {
             Vector3::new(rp, 0.0, 0.0),
             Vector3::new(0.0, vp * c, vp * s),
         )
+    }
+
+    /// RK4 with point mass + J2 from (r, v) for `n` steps of `h` seconds: the free orbit.
+    fn coast(r: Vector3<f64>, v: Vector3<f64>, h: f64, n: usize) -> (Vector3<f64>, Vector3<f64>) {
+        let f = |x: &Vector3<f64>| acceleration(x, true);
+        let (mut x, mut u) = (r, v);
+        for _ in 0..n {
+            let (k1x, k1u) = (u, f(&x));
+            let (k2x, k2u) = (u + k1u * (0.5 * h), f(&(x + k1x * (0.5 * h))));
+            let (k3x, k3u) = (u + k2u * (0.5 * h), f(&(x + k2x * (0.5 * h))));
+            let (k4x, k4u) = (u + k3u * h, f(&(x + k3x * h)));
+            x += (k1x + k2x * 2.0 + k3x * 2.0 + k4x) * (h / 6.0);
+            u += (k1u + k2u * 2.0 + k3u * 2.0 + k4u) * (h / 6.0);
+        }
+        (x, u)
+    }
+
+    #[test]
+    fn free_orbit_keeps_its_apsides_and_recomputes_after_a_burn() {
+        let (r, v) = state(100e3, 400e3, 30f64.to_radians());
+        let osc = (100e3, 400e3);
+        let mut cache = FreeOrbit::default();
+        let first = cache.published(r.into(), v.into(), osc, true);
+        // 200 s later on the free orbit (0.02 s steps): energy and h_z kept to 1e-10, so the
+        // kept value is returned, and it is within the method's 50 m of a fresh propagation.
+        let (r1, v1) = coast(r, v, 0.02, 10_000);
+        let kept = cache.published(r1.into(), v1.into(), osc, true);
+        assert_eq!(kept, first);
+        let fresh = published(r1.into(), v1.into(), osc, true);
+        assert!((fresh.periapsis_altitude_m - kept.periapsis_altitude_m).abs() < 50.0);
+        assert!((fresh.apoapsis_altitude_m - kept.apoapsis_altitude_m).abs() < 50.0);
+        // A burn of 1 mm/s along the velocity changes the energy by v Δv ≈ 8 J/kg, about
+        // 3e-7 of it: propagated again.
+        let burned = v1 + v1.normalize() * 1e-3;
+        let after = cache.published(r1.into(), burned.into(), osc, true);
+        assert_eq!(after, published(r1.into(), burned.into(), osc, true));
+        assert_ne!(after, first);
     }
 
     #[test]

@@ -56,6 +56,10 @@ pub struct Vehicle {
     pub heading_hint_rad: f64,
     /// The inputs of the last step (for the load factor, so outputs never feed through).
     pub last_inputs: VehicleInputs,
+    /// The J2 apsides kept while the orbit is free (a cache, not state: not serialized, and
+    /// equal whatever it holds).
+    #[serde(skip)]
+    pub free_orbit: super::apsides_j2::FreeOrbit,
 }
 
 /// Earth rotation angle at time `t_s` (the inertial frame is ECEF at t = 0).
@@ -115,6 +119,7 @@ impl Vehicle {
             time_s,
             heading_hint_rad: heading,
             last_inputs: VehicleInputs::default(),
+            free_orbit: Default::default(),
         })
     }
 

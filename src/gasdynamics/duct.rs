@@ -157,7 +157,9 @@ impl Frame {
 
 /// What drives the flow: the [`Drivers`] per metre of x at a state.
 pub trait DuctModel {
-    /// The drivers (dA/A, heat, friction, dm/m, dW/W, dγ/γ) per metre at the state `s`.
+    /// The drivers (dA/A, heat, friction, dm/m, dW/W, dγ/γ) per metre at the state `s`: a
+    /// function of `s` alone (the integrator reuses a step's last stage as the next step's
+    /// first, so a rate that depended on the calls before it would be read stale).
     fn rates(&mut self, s: &DuctState) -> Drivers;
     /// Called with the start and each accepted station, in order (a profile's recorder).
     fn accepted(&mut self, _: &DuctState) {}
@@ -265,6 +267,9 @@ pub fn integrate_duct(
     model.accepted(&start);
     let mut h = 0.01 * length;
     let mut steps = 0;
+    // The rate at the start of the next step: the last stage of the accepted one (the pair is
+    // first-same-as-last, and the rates depend on the state alone), else evaluated.
+    let mut fsal: Option<Vector> = None;
     while x < x_end_m {
         let one_m = 1.0 - y[0].exp();
         if one_m.abs() < 1e-15 {
@@ -273,7 +278,7 @@ pub fn integrate_duct(
                 state: frame.state(x, &y),
             });
         }
-        let k1 = rates_x(model, &frame, x, &y);
+        let k1 = fsal.take().unwrap_or_else(|| rates_x(model, &frame, x, &y));
         if one_m.abs() < SONIC_BAND && k1[0] * one_m > 0.0 {
             match sonic_approach(model, &frame, x, &y, x_end_m, length, rel_tol)? {
                 Approach::End(end) => return Ok(end),
@@ -311,6 +316,7 @@ pub fn integrate_duct(
                             x + h_try
                         };
                         y = s.y;
+                        fsal = Some(s.rate);
                         model.accepted(&frame.state(x, &y));
                         h = next_step(h_try, err);
                         break;

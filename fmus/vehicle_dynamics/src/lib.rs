@@ -69,7 +69,7 @@ impl CoreModel for Mapping {
         if seen && eci(v) == before {
             return Ok(());
         }
-        let j2 = arcc::dynamics::apsides_j2::published(
+        let j2 = vehicle.free_orbit.published(
             [
                 nav.position_eci_x_m,
                 nav.position_eci_y_m,

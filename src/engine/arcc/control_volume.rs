@@ -12,12 +12,15 @@ use super::gas::{Branch, Flow, Gas};
 use super::ArccError;
 use crate::thermo::{equilibrium_hp, ElementBudget, EquilibriumState};
 
-/// Fixed-point iterations for the sonic speed V = a(T(V)): the map contracts by about
-/// (γ−1)M²/2 ≈ 0.15 per iteration, so 40 reach 1e-13.
+/// Iteration cap of the sonic speed V = a(T(V)). The plain fixed point contracts by about
+/// (γ−1)M²/2 ≈ 0.15 per iteration, so 40 reach 1e-13 from any start; the secant on
+/// a(V) − V that [`sonic_speed`] runs converges superlinearly, in 3–4 evaluations from the
+/// previous call's speed.
 const SONIC_ITERATIONS: usize = 40;
 
-/// What one burner-exit solution leaves for the next (within a call and from the previous
-/// macro step): the equilibrium to start from, and the sonic and exit speeds to search near.
+/// What one duct solution leaves for the next (within a call and from the previous macro
+/// step): the burner exit's equilibrium to start from, its sonic and exit speeds and flux
+/// curvature, the burner products' equilibrium, and the ejector's matched pressure.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct ExitWarm {
     /// The last equilibrium state solved.
@@ -28,6 +31,15 @@ pub struct ExitWarm {
     pub exit_speed_m_s: Option<f64>,
     /// The last burner products' equilibrium ([`super::burner`]).
     pub products: Option<EquilibriumState>,
+    /// The curvature k of the exit's mass-flux residual about the sonic point at the last
+    /// exit, 2 margin/(V − V*)² (per (m/s)²): the quadratic model that starts the next exit
+    /// root ([`equilibrium_exit`]).
+    pub exit_flux_curvature: Option<f64>,
+    /// The ejector's last matched pressure p3 (Pa) and the slope of its area residual there
+    /// (per Pa): Newton's start of the next pressure match ([`super::duct`]).
+    pub ejector_p3_pa: Option<f64>,
+    /// See `ejector_p3_pa`.
+    pub ejector_fill_slope: Option<f64>,
 }
 
 /// Relative tolerance of the sonic speed of [`equilibrium_exit`]. The flux is stationary
@@ -132,6 +144,52 @@ pub(super) fn equilibrium_warm_or_cold(
         .map_err(|source| ArccError::Thermo { what, source })
 }
 
+/// The root of `speed_of_sound(V) − V` from `start`, below `v_cap`: the equilibrium sonic
+/// speed. `speed_of_sound` is `None` where the state at V does not exist (below the species
+/// data), and the speed then halves. The first step is the fixed point's V₁ = a(V₀), the
+/// next ones the secant through the last two (Steffensen's acceleration of the same map); a
+/// secant step that leaves (0, v_cap) falls back to the fixed-point step. It stops at the
+/// first V with |a(V) − V| < SONIC_REL_TOL·V and returns that V, the last one evaluated
+/// (the flux is stationary there, so its value at V is the margin to 1e-18), with `true`;
+/// `false` with the last step's V when SONIC_ITERATIONS pass first.
+fn sonic_speed(
+    start: f64,
+    v_cap: f64,
+    mut speed_of_sound: impl FnMut(f64) -> Option<f64>,
+) -> (f64, bool) {
+    let mut v = start;
+    let mut last: Option<(f64, f64)> = None;
+    for _ in 0..SONIC_ITERATIONS {
+        let Some(a) = speed_of_sound(v) else {
+            v *= 0.5;
+            last = None;
+            continue;
+        };
+        let a = a.min(v_cap);
+        let f = a - v;
+        if f.abs() < SONIC_REL_TOL * v {
+            return (v, true);
+        }
+        let next = match last {
+            Some((v0, f0)) if f != f0 => v - f * (v - v0) / (f - f0),
+            _ => a,
+        };
+        last = Some((v, f));
+        v = if next > 0.0 && next < v_cap { next } else { a };
+    }
+    (v, false)
+}
+
+/// The rounding level of the exit's relative mass-flux residual ρVA/ṁ − 1: the equilibrium
+/// density is converged to round-off (a few 1e-15 between warm starts, as measured), so a
+/// residual below 1e-13 is a root, mass conserved to 1e-13. Near the choking limit the flux
+/// is flat, and that noise over its slope is a few 1e-9 m/s, above the speed tolerance.
+const FLUX_ROUNDING: f64 = 1e-13;
+
+/// Points the exit root tries by Newton's method from the flux's quadratic model before it
+/// brackets (two or three in a warm step).
+const EXIT_NEWTON_POINTS: usize = 4;
+
 /// The equilibrium exit of the unburnt mixture `unburnt` (its element budget) with mass flow
 /// `mdot`, impulse `impulse_n` and total enthalpy `h0` through `area_m2`, on `branch`.
 ///
@@ -139,8 +197,10 @@ pub(super) fn equilibrium_warm_or_cold(
 /// equilibrium at (h, p) ([`crate::thermo::equilibrium_hp`]); the residual is the mass flux
 /// ρ(V) V A − ṁ. It rises from −ṁ at rest to a maximum at the (equilibrium) sonic point and
 /// falls back to −ṁ at p = 0: the two roots are the subsonic and supersonic exits, and a
-/// negative maximum is thermal choking. The maximum is at the equilibrium sonic speed, found
-/// by fixed point; each root by Brent.
+/// negative maximum is thermal choking. The maximum is at the equilibrium sonic speed
+/// ([`sonic_speed`]); each root by Newton's method from a quadratic model of the flux about
+/// it ([`crate::numerics::newton_near`]), else by Brent. The state of the last speed tried is
+/// kept, so the root's own equilibrium is not solved twice.
 #[allow(clippy::too_many_arguments)]
 pub fn equilibrium_exit(
     unburnt: &Gas,
@@ -151,46 +211,49 @@ pub fn equilibrium_exit(
     branch: Branch,
     hints: &mut ExitWarm,
 ) -> Result<(Exit, EquilibriumState), ArccError> {
-    let warm = &mut hints.equilibrium;
     let elements = ElementBudget::from_moles_per_kg(unburnt.moles_per_kg());
     let v_top = impulse_n / mdot;
-    let state = |v: f64, warm: &mut Option<EquilibriumState>| {
+    // The last speed tried, its state (the next solve's warm start) and its flux.
+    let mut at = Tried {
+        state: hints.equilibrium.take(),
+        v: f64::NAN,
+        flux: (f64::NAN, f64::NAN),
+    };
+    let state = |v: f64, at: &mut Tried| -> Result<f64, ArccError> {
         let p = (impulse_n - mdot * v) / area_m2;
         let h = h0 - 0.5 * v * v;
-        let s =
-            equilibrium_warm_or_cold(&elements, h, p, warm.as_ref(), "burner exit equilibrium")?;
-        *warm = Some(s.clone());
-        Ok::<_, ArccError>(s)
+        let s = equilibrium_warm_or_cold(
+            &elements,
+            h,
+            p,
+            at.state.as_ref(),
+            "burner exit equilibrium",
+        );
+        at.v = f64::NAN;
+        let s = s?;
+        let a = s.speed_of_sound_m_s;
+        at.flux = (v, s.density_kg_m3 * v * area_m2 / mdot - 1.0);
+        (at.state, at.v) = (Some(s), v);
+        Ok(a)
     };
-    let flux = |v: f64, warm: &mut Option<EquilibriumState>| -> f64 {
-        // A speed whose static state lies below the species data passes nothing.
-        match state(v, warm) {
-            Ok(s) => s.density_kg_m3 * v * area_m2 / mdot - 1.0,
-            Err(_) => -1.0,
-        }
+    // A speed whose static state lies below the species data passes nothing.
+    let flux = |v: f64, at: &mut Tried| match state(v, at) {
+        Ok(_) => at.flux.1,
+        Err(_) => -1.0,
     };
-    // The sonic point, where the flux is largest: V = a_eq(state(V)) by fixed point (the map
-    // contracts like the frozen one, see SONIC_ITERATIONS); a speed beyond the data halves.
-    // The previous sonic speed starts it when there is one.
-    let mut v_s = hints
+    // The sonic point, where the flux is largest; the previous sonic speed starts it.
+    let start = hints
         .sonic_speed_m_s
         .filter(|v| *v > 0.0 && *v < 0.999 * v_top)
         .unwrap_or(0.3 * v_top);
-    for _ in 0..SONIC_ITERATIONS {
-        match state(v_s, warm) {
-            Ok(st) => {
-                let next = st.speed_of_sound_m_s.min(0.999 * v_top);
-                let done = (next - v_s).abs() < SONIC_REL_TOL * v_s;
-                v_s = next;
-                if done {
-                    break;
-                }
-            }
-            Err(_) => v_s *= 0.5,
-        }
-    }
-    let margin = flux(v_s, warm);
+    let (v_s, evaluated) = sonic_speed(start, 0.999 * v_top, |v| state(v, &mut at).ok());
+    let margin = if evaluated && at.v == v_s {
+        at.flux.1
+    } else {
+        flux(v_s, &mut at)
+    };
     if margin.is_nan() || margin < 0.0 {
+        hints.equilibrium = at.state;
         return Err(ArccError::ThermalChoke {
             margin: if margin.is_finite() { margin } else { -1.0 },
         });
@@ -199,8 +262,6 @@ pub fn equilibrium_exit(
         Branch::Subsonic => (1e-4 * v_top, v_s),
         Branch::Supersonic => (v_s, 0.999_999 * v_top),
     };
-    // At the choking limit (margin ≈ 0) both roots are the sonic point, and a re-evaluation
-    // there may round below zero: the exit is then sonic.
     hints.sonic_speed_m_s = Some(v_s);
     let tol = 1e-12 * v_top;
     // A closure that asks for choking (the ram phase) lands within its tolerance of the sonic
@@ -210,21 +271,60 @@ pub fn equilibrium_exit(
     let v = if margin < SONIC_SNAP_MARGIN {
         v_s
     } else {
-        // Near the previous exit speed when it lies on this branch (a few flux evaluations),
-        // else over the whole branch.
-        let near = hints
-            .exit_speed_m_s
-            .filter(|v| *v > lo && *v < hi)
-            .and_then(|g| {
-                crate::numerics::brent_near(|v| flux(v, warm), g, 1e-4 * g, lo, hi, tol, 200).ok()
+        // Newton from the flux's quadratic model about the sonic point, f(V) ≈ margin −
+        // k (V − V*)²/2, with the curvature k of the previous exit: the guess is
+        // V* ∓ √(2 margin/k) on this branch and the slope there ±√(2 margin k). Near the
+        // choking limit (an ejector at its exit-choked root) the root moves as √margin and a
+        // guess from the last exit speed alone is far off; elsewhere k changes little between
+        // neighbouring duct solutions. Then a bracket near the previous exit, else the whole
+        // branch.
+        let below = if branch == Branch::Subsonic {
+            1.0
+        } else {
+            -1.0
+        };
+        let model = hints
+            .exit_flux_curvature
+            .filter(|k| k.is_finite() && *k > 0.0)
+            .map(|k| {
+                let dv = (2.0 * margin / k).sqrt();
+                (v_s - below * dv, below * (2.0 * margin * k).sqrt())
             });
-        match near {
+        let newton = model.and_then(|(g, m)| {
+            crate::numerics::newton_near(
+                |v| flux(v, &mut at),
+                g,
+                m,
+                lo,
+                hi,
+                tol,
+                FLUX_ROUNDING,
+                EXIT_NEWTON_POINTS,
+                crate::numerics::Side::Any,
+            )
+        });
+        let guess = hints.exit_speed_m_s.filter(|v| *v > lo && *v < hi);
+        let near = || {
+            guess.and_then(|g| {
+                crate::numerics::brent_near(|v| flux(v, &mut at), g, 1e-4 * g, lo, hi, tol, 200)
+                    .ok()
+            })
+        };
+        match newton.or_else(near) {
             Some(root) => root.x,
-            None => crate::numerics::brent(|v| flux(v, warm), lo, hi, tol, 200)?.x,
+            None => crate::numerics::brent(|v| flux(v, &mut at), lo, hi, tol, 200)?.x,
         }
     };
     hints.exit_speed_m_s = Some(v);
-    let s = state(v, warm)?;
+    if margin >= SONIC_SNAP_MARGIN {
+        hints.exit_flux_curvature =
+            Some(2.0 * margin / ((v - v_s) * (v - v_s))).filter(|k| k.is_finite() && *k > 0.0);
+    }
+    if at.v != v {
+        state(v, &mut at)?;
+    }
+    let s = at.state.clone().expect("the exit state was just solved");
+    hints.equilibrium = at.state;
     let flow = Flow {
         gas: Gas::new(s.moles_per_kg),
         t_k: s.temperature_k,
@@ -233,4 +333,12 @@ pub fn equilibrium_exit(
         mass_flow_kg_s: mdot,
     };
     Ok((Exit { flow, margin }, s))
+}
+
+/// The exit search's last speed tried: its equilibrium (also the next solve's warm start),
+/// the speed it is at (NaN after a failed solve) and the flux there.
+struct Tried {
+    state: Option<EquilibriumState>,
+    v: f64,
+    flux: (f64, f64),
 }

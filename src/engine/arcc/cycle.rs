@@ -39,6 +39,9 @@ pub struct Closed {
     /// The closure's unknown at the solution (the duct-fuel scale of scram, the air's total
     /// pressure of ram, the air flow of the ejector), for the next call to start from.
     pub unknown: f64,
+    /// The closure residual's slope at the root (per unit of the unknown), from the two tried
+    /// points nearest it, for the next call's Newton step; `None` where nothing was solved for.
+    pub slope: Option<f64>,
 }
 
 /// Weight of the burner's choking margin against the exit's pressure excess p5/p∞ − 1 in the
@@ -57,28 +60,34 @@ pub struct Hint {
     pub guess: f64,
     /// Half-width of the first bracket around it.
     pub step: f64,
+    /// The residual's slope at the previous call's root, when known: the first step is then
+    /// Newton's ([`crate::numerics::newton_near`]).
+    pub slope: Option<f64>,
 }
 
 impl Hint {
     /// From the last unknown and the one before it (same phase, consecutive calls): the
     /// extrapolation u₁ + (u₁ − u₀), searched within a tenth of the last change (the
     /// unknowns move smoothly along a trajectory; brent_near widens the bracket as needed).
-    pub fn from_history(last: f64, before: Option<f64>) -> Self {
+    pub fn from_history(last: f64, before: Option<f64>, slope: Option<f64>) -> Self {
         match before {
             Some(u0) if (last - u0).abs() < 1e-2 * last.abs() => Hint {
                 guess: 2.0 * last - u0,
                 step: (0.1 * (last - u0).abs()).max(1e-9 * last.abs()),
+                slope,
             },
             _ => Hint {
                 guess: last,
                 step: WARM_STEP * last.abs(),
+                slope,
             },
         }
     }
 }
 
-/// The root of `residual` near `hint` within `[lo, hi]` when a hint is given and a sign change
-/// is found near it; `None` sends the caller to its full-bracket search.
+/// The root of `residual` near `hint` within `[lo, hi]` when a hint is given: Newton's
+/// steps from the previous slope first ([`crate::numerics::newton_near`]), then a sign change searched near
+/// the guess. `None` sends the caller to its full-bracket search.
 fn near_root(
     residual: &mut impl FnMut(f64) -> f64,
     hint: Option<Hint>,
@@ -87,8 +96,63 @@ fn near_root(
     tol: f64,
 ) -> Option<f64> {
     let h = hint.filter(|h| h.guess > lo && h.guess < hi)?;
+    let newton = |m: f64| {
+        crate::numerics::newton_near(
+            &mut *residual,
+            h.guess,
+            m,
+            lo,
+            hi,
+            tol,
+            0.0,
+            NEWTON_POINTS,
+            crate::numerics::Side::NonNegative,
+        )
+    };
+    if let Some(r) = h.slope.and_then(newton) {
+        return Some(r.x);
+    }
     let r = crate::numerics::brent_near(residual, h.guess, h.step, lo, hi, tol, MAX_ITER);
     r.ok().map(|r| r.x)
+}
+
+/// Points a warm closure tries by Newton's method ([`crate::numerics::newton_near`]) before
+/// it brackets: two in the usual warm step (the guess and one Newton step), three when that
+/// step lands on the choked side. The extrapolated guess is within about 1e-7 of the root
+/// on a smooth trajectory and the slope changes by about 1e-3 between macro steps, so one
+/// step lands within about 1e-10: two or three duct solutions where a bracket and Brent
+/// took five to seven. The closures' residuals are non-negative where the duct has a
+/// solution (below the choking limit), so the root is taken on that side
+/// ([`crate::numerics::Side::NonNegative`]) and its solution is one already solved.
+const NEWTON_POINTS: usize = 4;
+
+/// The duct solutions a closure has tried: the residual at each unknown and the last
+/// solution the duct had, so that the root's own solution is not solved again, and the
+/// residual's slope at the root can be handed to the next call.
+#[derive(Default)]
+struct Tried {
+    trail: crate::numerics::Trail,
+    last_ok: Option<(f64, DuctSolution)>,
+}
+
+impl Tried {
+    /// Records the residual `r` at `x` with its solution, and returns `r`.
+    fn record(&mut self, x: f64, r: f64, duct: Option<DuctSolution>) -> f64 {
+        if let Some(d) = duct {
+            self.last_ok = Some((x, d));
+        }
+        self.trail.push(x, r)
+    }
+
+    /// The solution tried at exactly `x`, if it is the last one the duct had.
+    fn solution_at(&self, x: f64) -> Option<DuctSolution> {
+        self.last_ok.filter(|(xi, _)| *xi == x).map(|(_, d)| d)
+    }
+
+    /// The residual's slope at `x` ([`crate::numerics::Trail::slope_at`]).
+    fn slope_at(&self, x: f64, min_gap: f64) -> Option<f64> {
+        self.trail.slope_at(x, min_gap)
+    }
 }
 
 fn is_choke(e: &ArccError) -> bool {
@@ -96,10 +160,16 @@ fn is_choke(e: &ArccError) -> bool {
 }
 
 /// Scram: the started capture, supersonic throughout.
+///
+/// `was_scram` (the previous call closed in scram) orders the two end solutions: the full
+/// duct fuel first when the engine is already in scram, where it usually closes at once; the
+/// duct without its fuel first otherwise, where it usually chokes (an ejector in supersonic
+/// flight) and scram is ruled out in one duct solution. The result does not depend on it.
 pub fn scram(
     d: &DuctInputs,
     inlet: &InletState,
     warm: &mut ExitWarm,
+    was_scram: bool,
 ) -> Result<Option<Closed>, ArccError> {
     let Some(s) = inlet.started else {
         return Ok(None);
@@ -110,20 +180,30 @@ pub fn scram(
     let air = s.flow.mass_flow_kg_s;
     let run =
         |scale: f64, warm: &mut ExitWarm| solve(d, air, s.p0_pa, Branch::Supersonic, scale, warm);
-    match run(1.0, warm) {
-        Ok(duct) => {
-            return Ok(Some(Closed {
-                phase: OperatingPhase::Scram,
-                duct,
-                constraint: EjectorConstraint::Capture,
-                unknown: 1.0,
-            }))
+    let full = |duct| {
+        Some(Closed {
+            phase: OperatingPhase::Scram,
+            duct,
+            constraint: EjectorConstraint::Capture,
+            unknown: 1.0,
+            slope: None,
+        })
+    };
+    let mut zero = None;
+    if !was_scram {
+        match run(0.0, warm) {
+            Ok(d0) => zero = Some(d0),
+            Err(e) if is_choke(&e) => return Ok(None),
+            Err(e) => return Err(e),
         }
+    }
+    match run(1.0, warm) {
+        Ok(duct) => return Ok(full(duct)),
         Err(e) if is_choke(&e) => {}
         Err(e) => return Err(e),
     }
     // Dual-mode limit: the most duct fuel that does not choke the burner.
-    let zero = match run(0.0, warm) {
+    let zero = match zero.map_or_else(|| run(0.0, warm), Ok) {
         Ok(d0) => d0,
         Err(e) if is_choke(&e) => return Ok(None),
         Err(e) => return Err(e),
@@ -145,6 +225,7 @@ pub fn scram(
                 duct: zero,
                 constraint: EjectorConstraint::FuelLimited,
                 unknown: 0.0,
+                slope: None,
             }))
         }
     };
@@ -166,6 +247,7 @@ pub fn scram(
         duct: best,
         constraint: EjectorConstraint::FuelLimited,
         unknown: scale,
+        slope: None,
     }))
 }
 
@@ -187,11 +269,16 @@ pub fn ram(
     } else {
         s.p0_pa
     };
-    let mut residual = |p0: f64| match solve(d, air, p0, Branch::Subsonic, 1.0, warm) {
-        Ok(duct) => duct.margin,
-        Err(ArccError::ThermalChoke { margin }) => margin,
-        Err(e) if is_choke(&e) => -1.0,
-        Err(_) => f64::NAN,
+    let mut tried = Tried::default();
+    let mut residual = |p0: f64| {
+        let duct = solve(d, air, p0, Branch::Subsonic, 1.0, warm);
+        let r = match &duct {
+            Ok(duct) => duct.margin,
+            Err(ArccError::ThermalChoke { margin }) => *margin,
+            Err(e) if is_choke(e) => -1.0,
+            Err(_) => f64::NAN,
+        };
+        tried.record(p0, r, duct.ok())
     };
     let tol = REL_TOL * s.p0_pa;
     let x = match near_root(&mut residual, hint, p0_ns, s.p0_pa, tol) {
@@ -206,13 +293,20 @@ pub fn ram(
                     duct,
                     constraint: EjectorConstraint::NormalShock,
                     unknown: p0_ns,
+                    slope: None,
                 }));
             }
         },
     };
     // The root may sit on the choked side by a rounding: step to the nearest unchoked point.
+    let slope = tried.slope_at(x, 10.0 * tol);
     let mut p0 = x;
-    let mut duct = solve(d, air, p0, Branch::Subsonic, 1.0, warm);
+    let mut duct = tried
+        .solution_at(x)
+        .ok_or(ArccError::NotConverged {
+            what: "ram closure",
+        })
+        .or_else(|_| solve(d, air, p0, Branch::Subsonic, 1.0, warm));
     for k in 1..=40 {
         if duct.is_ok() {
             break;
@@ -226,6 +320,7 @@ pub fn ram(
         duct,
         constraint: EjectorConstraint::ThermalChoke,
         unknown: p0,
+        slope,
     }))
 }
 
@@ -246,8 +341,14 @@ fn bracket_ram(
     p0_ramp: f64,
     tol: f64,
 ) -> Result<RamBracket, ArccError> {
-    let (r_lo, r_hi) = (residual(p0_ns), residual(p0_ramp));
-    if !(r_lo.is_finite() && r_hi.is_finite()) || r_hi < 0.0 {
+    // The ramp-shock end first: where even it chokes the burner (the usual answer while the
+    // ejector runs in supersonic flight), the other end is not needed.
+    let r_hi = residual(p0_ramp);
+    if !r_hi.is_finite() || r_hi < 0.0 {
+        return Ok(RamBracket::Unstarted);
+    }
+    let r_lo = residual(p0_ns);
+    if !r_lo.is_finite() {
         return Ok(RamBracket::Unstarted);
     }
     if r_lo > 0.0 {
@@ -283,14 +384,19 @@ pub fn ejector(
     // to p∞ or where the burner reaches its choking limit, whichever comes first. The choking
     // margin is continuous through the limit (negative beyond it), so the residual is too, and
     // Brent converges superlinearly on either condition instead of bisecting a jump.
-    let mut residual = |air: f64| match solve(d, air, p0, Branch::Subsonic, 1.0, warm) {
-        Ok(duct) if duct.burned_5.mach() < 1.0 => {
-            (duct.burned_5.p_pa / p_inf_pa - 1.0).min(MARGIN_WEIGHT * duct.margin)
-        }
-        Ok(_) => -1.0,
-        Err(ArccError::ThermalChoke { margin }) => MARGIN_WEIGHT * margin,
-        Err(e) if is_choke(&e) => -1.0,
-        Err(_) => f64::NAN,
+    let mut tried = Tried::default();
+    let mut residual = |air: f64| {
+        let duct = solve(d, air, p0, Branch::Subsonic, 1.0, warm);
+        let r = match &duct {
+            Ok(duct) if duct.burned_5.mach() < 1.0 => {
+                (duct.burned_5.p_pa / p_inf_pa - 1.0).min(MARGIN_WEIGHT * duct.margin)
+            }
+            Ok(_) => -1.0,
+            Err(ArccError::ThermalChoke { margin }) => MARGIN_WEIGHT * margin,
+            Err(e) if is_choke(e) => -1.0,
+            Err(_) => f64::NAN,
+        };
+        tried.record(air, r, duct.ok())
     };
     let lo = upper * 1e-4;
     let tol = REL_TOL * upper;
@@ -312,14 +418,21 @@ pub fn ejector(
                     duct,
                     constraint: cap,
                     unknown: air,
+                    slope: None,
                 }));
             }
             crate::numerics::brent(&mut residual, lo, upper, tol, MAX_ITER)?.x
         }
     };
     // The side of the root where the duct still has a solution.
+    let slope = tried.slope_at(x, 10.0 * tol);
     let mut air = x;
-    let mut duct = solve(d, air, p0, Branch::Subsonic, 1.0, warm);
+    let mut duct = tried
+        .solution_at(x)
+        .ok_or(ArccError::NotConverged {
+            what: "ejector closure",
+        })
+        .or_else(|_| solve(d, air, p0, Branch::Subsonic, 1.0, warm));
     for _ in 0..40 {
         if duct.is_ok() {
             break;
@@ -340,5 +453,6 @@ pub fn ejector(
         duct,
         constraint,
         unknown: air,
+        slope,
     }))
 }

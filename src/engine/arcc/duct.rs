@@ -165,11 +165,42 @@ pub fn solve(
         Branch::Subsonic => (sonic.p_pa, p0_2 * (1.0 - 1e-12)),
         Branch::Supersonic => (top * 1e-6, top),
     };
-    let p3 = crate::numerics::brent(fill, lo, hi, 1e-12 * p0_2, 200)
-        .map_err(|_| ArccError::NotConverged {
-            what: "ejector pressure match",
-        })?
-        .x;
+    // Newton from the previous solution's p3 and slope (consecutive duct solutions differ
+    // by a small change of air flow or pressure), else Brent over the branch.
+    let tol = 1e-12 * p0_2;
+    let mut trail = crate::numerics::Trail::default();
+    let mut fill_tried = |p3: f64| trail.push(p3, fill(p3));
+    let newton = warm
+        .ejector_p3_pa
+        .filter(|p3| *p3 > lo && *p3 < hi)
+        .zip(warm.ejector_fill_slope)
+        .and_then(|(g, m)| {
+            crate::numerics::newton_near(
+                &mut fill_tried,
+                g,
+                m,
+                lo,
+                hi,
+                tol,
+                0.0,
+                4,
+                crate::numerics::Side::Any,
+            )
+        });
+    let p3 = match newton {
+        Some(r) => r.x,
+        None => {
+            crate::numerics::brent(&mut fill_tried, lo, hi, tol, 200)
+                .map_err(|_| ArccError::NotConverged {
+                    what: "ejector pressure match",
+                })?
+                .x
+        }
+    };
+    if let Some(m) = trail.slope_at(p3, 10.0 * tol) {
+        warm.ejector_fill_slope = Some(m);
+    }
+    warm.ejector_p3_pa = Some(p3);
     let primary_3 = prim.isentropic_to(p3)?;
     let air_3 = air_rest.isentropic_to(p3)?;
     // Mixing 3 → 4.

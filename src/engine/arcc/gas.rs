@@ -16,7 +16,7 @@ use crate::thermo::FrozenProperties;
 use serde::{Deserialize, Serialize};
 
 /// Temperatures the polynomials are used within (K): the species data's range with slack.
-const T_MIN_K: f64 = 60.0;
+pub(super) const T_MIN_K: f64 = 60.0;
 const T_MAX_K: f64 = 6000.0;
 /// Newton on temperature: |Δ ln T| below this (1e-12 relative in T).
 const T_TOLERANCE: f64 = 1e-12;
@@ -298,24 +298,10 @@ impl Flow {
         Flow::at_rest(gas, t0_k, p0_pa, mass_flow_kg_s).isentropic_to(p_pa)
     }
 
-    /// The isentropic sonic state of this stream (the throat of its stream tube).
+    /// The isentropic sonic state of this stream (the throat of its stream tube), by a root
+    /// in T on its isentrope ([`super::isentrope::sonic`]).
     pub fn sonic(&self) -> Result<Flow, ArccError> {
-        let (t0, p0) = self.stagnation()?;
-        let rest = Flow::at_rest(self.gas, t0, p0, self.mass_flow_kg_s);
-        // M(p) is monotonic along the isentrope: bracket between the p0/p of γ = 1.1 and 1.7.
-        let g = self.gas.at(t0, p0).gamma;
-        let guess = p0 * (2.0 / (g + 1.0)).powf(g / (g - 1.0));
-        let root = crate::numerics::brent(
-            |p| rest.isentropic_to(p).map(|f| f.mach() - 1.0).unwrap_or(1.0),
-            0.3 * guess,
-            (1.5 * guess).min(p0 * 0.999_999),
-            1e-12 * p0,
-            100,
-        )
-        .map_err(|_| ArccError::NotConverged {
-            what: "sonic state",
-        })?;
-        rest.isentropic_to(root.x)
+        super::isentrope::sonic(self)
     }
 }
 
@@ -328,41 +314,7 @@ pub enum Branch {
     Supersonic,
 }
 
-/// The stream of `gas` with stagnation state (T0, p0) and mass flow `mass_flow_kg_s` that
-/// fills the area `area_m2` on `branch`; `Err(Choked)` when the area is below the sonic area.
-pub fn at_area(
-    gas: Gas,
-    t0_k: f64,
-    p0_pa: f64,
-    mass_flow_kg_s: f64,
-    area_m2: f64,
-    branch: Branch,
-) -> Result<Flow, ArccError> {
-    let rest = Flow::at_rest(gas, t0_k, p0_pa, mass_flow_kg_s);
-    let sonic = rest.sonic()?;
-    if sonic.area_m2() > area_m2 {
-        return Err(ArccError::Choked {
-            station: "stream tube",
-            sonic_area_m2: sonic.area_m2(),
-            area_m2,
-        });
-    }
-    let (lo, hi) = match branch {
-        Branch::Subsonic => (sonic.p_pa, p0_pa * (1.0 - 1e-12)),
-        Branch::Supersonic => (sonic.p_pa * 1e-7, sonic.p_pa),
-    };
-    // A pressure the isentrope cannot reach (below the species data) has a huge area.
-    let residual = |p: f64| match rest.isentropic_to(p) {
-        Ok(f) => (f.area_m2() / area_m2).ln().min(50.0),
-        Err(_) => 50.0,
-    };
-    let root = crate::numerics::brent(residual, lo, hi, 1e-13 * p0_pa, 200).map_err(|_| {
-        ArccError::NotConverged {
-            what: "stream at an area",
-        }
-    })?;
-    rest.isentropic_to(root.x)
-}
+pub use super::isentrope::at_area;
 
 #[cfg(test)]
 mod tests {

@@ -24,6 +24,7 @@ pub mod duct;
 mod error;
 pub mod gas;
 pub mod inlet;
+mod isentrope;
 pub mod nozzle;
 mod outputs;
 pub mod params;
@@ -109,6 +110,10 @@ pub struct Warm {
     /// linear extrapolation the next search starts from.
     #[serde(default)]
     pub unknown_before: Option<f64>,
+    /// The closure residual's slope at the previous root ([`cycle::Closed::slope`]): the
+    /// next call in the same phase starts with Newton's step.
+    #[serde(default)]
+    pub slope: Option<f64>,
     /// The burner exit's equilibrium and speeds, to start the next one from.
     #[serde(skip)]
     pub burner: ExitWarm,
@@ -152,6 +157,7 @@ impl ArccEngine {
             warm.phase = None;
             warm.unknown = None;
             warm.unknown_before = None;
+            warm.slope = None;
             return Ok(ArccOutputs::off());
         }
         let pc = crate::engine::throttle::chamber_pressure_pa(
@@ -215,10 +221,12 @@ impl ArccEngine {
                 let hint = (warm.phase == Some(ph))
                     .then_some(warm.unknown)
                     .flatten()
-                    .map(|u| cycle::Hint::from_history(u, warm.unknown_before));
+                    .map(|u| cycle::Hint::from_history(u, warm.unknown_before, warm.slope));
                 let eq = &mut warm.burner;
                 let r = match ph {
-                    OperatingPhase::Scram => cycle::scram(&d, &inl, eq),
+                    OperatingPhase::Scram => {
+                        cycle::scram(&d, &inl, eq, warm.phase == Some(OperatingPhase::Scram))
+                    }
                     OperatingPhase::Ram => cycle::ram(&d, &inl, eq, hint),
                     _ => cycle::ejector(&d, &inl, p_inf, eq, hint),
                 };
@@ -241,6 +249,7 @@ impl ArccEngine {
             warm.phase = Some(OperatingPhase::Rocket);
             warm.unknown = None;
             warm.unknown_before = None;
+            warm.slope = None;
             return Ok(self.rocket(&prim, x, rockets_alone));
         };
         warm.unknown_before = if warm.phase == Some(c.phase) {
@@ -250,6 +259,7 @@ impl ArccEngine {
         };
         warm.phase = Some(c.phase);
         warm.unknown = Some(c.unknown);
+        warm.slope = c.slope;
         let choked = c.duct.margin < 1e-6 || c.duct.burned_5.mach() >= 1.0;
         let nz = nozzle::expand(p, &c.duct.burned_5, choked, p_inf)?;
         let s1 = &c.duct.air_1;

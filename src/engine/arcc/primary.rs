@@ -34,10 +34,12 @@ struct Node {
     cf_vac_total: f64,
 }
 
-/// The rockets' tabulated performance.
+/// The rockets' tabulated performance. The nodes are shared, not copied, between clones:
+/// an FMU state saved every macro step (the master's rollback) clones the engine, and
+/// copying the 105 nodes cost about 36 000 instructions a step.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Primary {
-    nodes: Vec<Node>,
+    nodes: std::sync::Arc<[Node]>,
     ln_pc_min: f64,
     ln_pc_max: f64,
     n_of: usize,
@@ -109,7 +111,7 @@ impl Primary {
             }
         }
         Ok(Self {
-            nodes,
+            nodes: nodes.into(),
             ln_pc_min: ln_min,
             ln_pc_max: ln_max,
             n_of,
