@@ -30,7 +30,7 @@
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="3000" stepSize="0.1"/>
   <ModelVariables>
-    <Float64 name="time" valueReference="70" description="Simulation time" causality="independent" variability="continuous" unit="s"/>
+    <Float64 name="time" valueReference="73" description="Simulation time" causality="independent" variability="continuous" unit="s"/>
     <Float64 name="target_periapsis_altitude_m" valueReference="0" description="Target periapsis altitude above the equatorial radius (80..2000 km, not above the apoapsis)" causality="parameter" variability="fixed" initial="exact" unit="m" start="100000"/>
     <Float64 name="target_apoapsis_altitude_m" valueReference="1" description="Target apoapsis altitude above the equatorial radius" causality="parameter" variability="fixed" initial="exact" unit="m" start="400000"/>
     <Float64 name="target_inclination_rad" valueReference="2" description="Target inclination; reached by the runway heading (no out-of-plane steering), so it must not be below |launch_latitude_rad|" causality="parameter" variability="fixed" initial="exact" unit="rad" start="0.5305800926062761"/>
@@ -52,7 +52,7 @@
     <Float64 name="q_throttle_gain" valueReference="18" description="Throttle reduction per unit relative dynamic-pressure excess" causality="parameter" variability="fixed" initial="exact" start="30"/>
     <Float64 name="pullup_flight_path_angle_rad" valueReference="19" description="Flight-path angle that ends the pull-up" causality="parameter" variability="fixed" initial="exact" unit="rad" start="0.2617993877991494"/>
     <Float64 name="max_alpha_rad" valueReference="20" description="Largest angle of attack commanded in the air" causality="parameter" variability="fixed" initial="exact" unit="rad" start="0.17453292519943295"/>
-    <Float64 name="max_normal_load_factor" valueReference="21" description="Largest normal load factor from lift (g)" causality="parameter" variability="fixed" initial="exact" start="2.5"/>
+    <Float64 name="max_normal_load_factor" valueReference="21" description="Largest normal load factor (g) of the lift plus the engine normal force thrust_normal_n" causality="parameter" variability="fixed" initial="exact" start="2.5"/>
     <Float64 name="max_axial_load_factor" valueReference="22" description="Largest axial acceleration in rocket flight (g), by throttling" causality="parameter" variability="fixed" initial="exact" start="4"/>
     <Float64 name="lift_slope_area_m2_rad" valueReference="23" description="Guidance lift model: reference area times lift-curve slope" causality="parameter" variability="fixed" initial="exact" unit="m2/rad" start="1750"/>
     <Float64 name="elevon_moment_m3_rad" valueReference="24" description="Elevon moment per dynamic pressure per radian, S c Cm_delta (its sign sets the elevon convention)" causality="parameter" variability="fixed" initial="exact" unit="m3/rad" start="-21000"/>
@@ -101,6 +101,9 @@
     <Float64 name="min_throttle" valueReference="67" description="The engine's lowest running throttle (connect from the engine's min_throttle; start: the default engines' 10/100 bar); no throttle command falls inside (0, min_throttle)" causality="input" variability="discrete" min="0" max="0.999" start="0.1"/>
     <Float64 name="periapsis_altitude_m" valueReference="68" description="Osculating periapsis altitude above the equatorial radius (from vehicle_dynamics)" causality="input" variability="continuous" unit="m" min="-10000000000" max="10000000000" start="0"/>
     <Float64 name="j2_periapsis_altitude_m" valueReference="69" description="Lowest altitude over one J2 revolution (from vehicle_dynamics): the target periapsis means this; the insertion aims the osculating periapsis higher by periapsis_altitude_m - j2_periapsis_altitude_m" causality="input" variability="continuous" unit="m" min="-10000000000" max="10000000000" start="0"/>
+    <Float64 name="transonic_dynamic_pressure_pa" valueReference="70" description="Dynamic pressure the constant-q law holds up to transonic_end_mach (the transonic drag rise is crossed at it)" causality="parameter" variability="fixed" initial="exact" unit="Pa" start="50000"/>
+    <Float64 name="transonic_end_mach" valueReference="71" description="Mach number up to which transonic_dynamic_pressure_pa is held" causality="parameter" variability="fixed" initial="exact" min="0" start="1.2"/>
+    <Float64 name="climb_q_mach" valueReference="72" description="Mach number from which climb_dynamic_pressure_pa is held (the target rises linearly in Mach from transonic_end_mach)" causality="parameter" variability="fixed" initial="exact" start="2"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="55" dependencies=""/>

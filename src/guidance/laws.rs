@@ -28,12 +28,23 @@ pub struct AirState {
     pub altitude_m: f64,
 }
 
-/// The largest angle of attack allowed at this state: `max_alpha_rad`, and the one giving the
-/// normal load factor limit through the lift model L = q (S CLα) α.
-pub fn alpha_limit_rad(p: &GuidanceParams, s: &AirState) -> f64 {
+/// The range of angle of attack allowed at this state, (lowest, highest) (rad): within
+/// ±`max_alpha_rad`, and where the whole normal force, the lift q (S CLα) α plus the engine's
+/// own normal force F_n (an ARCC's nozzle ramp), stays within ±`max_normal_load_factor` m g₀.
+/// The structure carries the sum: with the ramp pushing up, a nose-down α that cancels it
+/// loads the airframe less, not more.
+pub fn alpha_range_rad(p: &GuidanceParams, s: &AirState) -> (f64, f64) {
     let lift_per_rad = (s.q_pa * p.lift_slope_area_m2_rad).max(1e-9);
-    let n_limit = p.max_normal_load_factor * s.mass_kg * G0_M_S2 / lift_per_rad;
-    p.max_alpha_rad.min(n_limit)
+    let n_max_n = p.max_normal_load_factor * s.mass_kg * G0_M_S2;
+    let lo = ((-n_max_n - s.thrust_normal_n) / lift_per_rad).max(-p.max_alpha_rad);
+    let hi = ((n_max_n - s.thrust_normal_n) / lift_per_rad).min(p.max_alpha_rad);
+    if lo <= hi {
+        (lo, hi)
+    } else {
+        // The engine's normal force alone exceeds the limit: the α that comes closest.
+        let a = if s.thrust_normal_n > 0.0 { lo } else { hi };
+        (a, a)
+    }
 }
 
 /// Flight-path control: the pitch that turns the flight path toward `gamma_cmd_rad` at the
@@ -48,9 +59,9 @@ pub fn flight_path_pitch(p: &GuidanceParams, s: &AirState, gamma_cmd_rad: f64) -
     let gamma_dot = p.flight_path_gain_1_s * (gamma_cmd_rad - s.gamma_rad);
     let normal_n = s.mass_kg * (v * gamma_dot + g_eff * s.gamma_rad.cos()) - s.thrust_normal_n;
     let per_rad = s.q_pa * p.lift_slope_area_m2_rad + s.thrust_n.max(0.0);
-    let lim = alpha_limit_rad(p, s);
+    let (lo, hi) = alpha_range_rad(p, s);
     let alpha = if per_rad > 1.0 {
-        (normal_n / per_rad).clamp(-lim, lim)
+        (normal_n / per_rad).clamp(lo, hi)
     } else {
         0.0
     };
@@ -63,21 +74,40 @@ pub fn scale_height_m(temperature_k: f64) -> f64 {
     R_AIR_J_KG_K * temperature_k.max(150.0) / G0_M_S2
 }
 
-/// The flight-path angle that holds the dynamic pressure: with q = ½ρV² and ρ ∝ e^(−h/H),
-/// q̇/q = 2V̇/V − V sin γ / H, so asking q̇/q = −e/τ_q − kᵢ∫e (e = q/q_T − 1) gives
-/// sin γ = (H/V) (2V̇/V + e/τ_q + kᵢ∫e). Clamped to [−5°, `max_q_flight_path_angle_rad`].
+/// The dynamic pressure the constant-q law holds at this Mach number (Pa), and its slope
+/// d q_T/dM (Pa): `transonic_dynamic_pressure_pa` up to `transonic_end_mach`, then linear in
+/// Mach to `climb_dynamic_pressure_pa` at `climb_q_mach`, held above.
+pub fn q_target_pa(p: &GuidanceParams, mach: f64) -> (f64, f64) {
+    let (q0, q1) = (p.transonic_dynamic_pressure_pa, p.climb_dynamic_pressure_pa);
+    let (m0, m1) = (p.transonic_end_mach, p.climb_q_mach);
+    if mach <= m0 {
+        (q0, 0.0)
+    } else if mach >= m1 {
+        (q1, 0.0)
+    } else {
+        let slope = (q1 - q0) / (m1 - m0);
+        (q0 + slope * (mach - m0), slope)
+    }
+}
+
+/// The flight-path angle that holds the dynamic pressure on its target q_T: with q = ½ρV²
+/// and ρ ∝ e^(−h/H), q̇/q = 2V̇/V − V sin γ / H, so asking q̇/q = q̇_T/q_T − e/τ_q − kᵢ∫e
+/// (e = q/q_T − 1) gives sin γ = (H/V) (2V̇/V − q̇_T/q_T + e/τ_q + kᵢ∫e), where
+/// `q_target_rate_1_s` is q̇_T/q_T. Clamped to [−5°, `max_q_flight_path_angle_rad`].
 pub fn constant_q_gamma(
     p: &GuidanceParams,
     s: &AirState,
+    q_target_pa: f64,
+    q_target_rate_1_s: f64,
     accel_m_s2: f64,
     temperature_k: f64,
     q_error_integral_s: f64,
 ) -> f64 {
     let v = s.speed_m_s.max(30.0);
     let h = scale_height_m(temperature_k);
-    let e = s.q_pa / p.climb_dynamic_pressure_pa - 1.0;
+    let e = s.q_pa / q_target_pa - 1.0;
     let sin_g = h / v
-        * (2.0 * accel_m_s2 / v
+        * (2.0 * accel_m_s2 / v - q_target_rate_1_s
             + e / p.q_time_constant_s
             + p.q_integral_gain_1_s2 * q_error_integral_s);
     sin_g

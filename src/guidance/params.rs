@@ -56,7 +56,9 @@ pub struct GuidanceParams {
     pub pullup_flight_path_angle_rad: f64,
     /// Largest angle of attack commanded in the atmosphere (rad). Default 10°.
     pub max_alpha_rad: f64,
-    /// Largest normal load factor from lift (g). Default 2.5.
+    /// Largest normal load factor (g) of the whole normal force, the lift plus the engine's own
+    /// normal force (`thrust_normal_n`), in either direction ([`super::laws::alpha_range_rad`]).
+    /// Default 2.5.
     pub max_normal_load_factor: f64,
     /// Largest axial acceleration in rocket flight over g0, met by throttling. Default 4.
     pub max_axial_load_factor: f64,
@@ -102,6 +104,16 @@ pub struct GuidanceParams {
     pub airbreathing_rocket_throttle: f64,
     /// Mach number from which `airbreathing_rocket_throttle` applies. Default 3.
     pub airbreathing_rocket_mach: f64,
+    /// Dynamic pressure the constant-q law holds up to `transonic_end_mach` (Pa): the
+    /// transonic drag rise (C_D S about twice its supersonic value near Mach 1) is cheapest
+    /// crossed at a lower q. Default 50 kPa, `climb_dynamic_pressure_pa`'s default (no
+    /// transonic schedule).
+    pub transonic_dynamic_pressure_pa: f64,
+    /// Mach number up to which `transonic_dynamic_pressure_pa` is held. Default 1.2.
+    pub transonic_end_mach: f64,
+    /// Mach number from which `climb_dynamic_pressure_pa` is held; between `transonic_end_mach`
+    /// and it the target rises linearly in Mach. Default 2.
+    pub climb_q_mach: f64,
 }
 
 /// One degree in radians.
@@ -148,6 +160,9 @@ impl GuidanceParams {
         airbreathing_equivalence_ratio: 1.0,
         airbreathing_rocket_throttle: 1.0,
         airbreathing_rocket_mach: 3.0,
+        transonic_dynamic_pressure_pa: 50e3,
+        transonic_end_mach: 1.2,
+        climb_q_mach: 2.0,
         insertion_throttle: 0.1,
     };
 }

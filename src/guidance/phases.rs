@@ -6,7 +6,7 @@
 //! | 0 takeoff roll | start on the ground | full throttle, pitch 0 |
 //! | 1 rotation | speed ≥ `rotation_speed_m_s` | pitch ramps at 3°/s to `rotation_pitch_rad` |
 //! | 2 climb | wheels off the runway | flight path to `climb_flight_path_angle_rad` |
-//! | 3 constant-q | q ≥ 97 % of `climb_dynamic_pressure_pa`, off the ground | flight path from the q law, thrust bled above q |
+//! | 3 constant-q | q ≥ 97 % of the q target ([`laws::q_target_pa`]: `transonic_dynamic_pressure_pa`, then `climb_dynamic_pressure_pa`), off the ground | flight path from the q law, thrust bled above the target |
 //! | 4 transition | Mach ≥ `transition_mach`, altitude ≥ `transition_altitude_m`, or the air flow falls below `transition_air_flow_kg_s` | pull-up to `pullup_flight_path_angle_rad` |
 //! | 5 rocket ascent | γ ≥ 95 % of the pull-up angle, or q < `blend_low_dynamic_pressure_pa` | PEG linear-tangent steering to the transfer orbit |
 //! | 6 coast | apoapsis reaches the target (fractional last step) | engine off, pitch 0 |
@@ -125,7 +125,7 @@ pub fn initial_phase(p: &GuidanceParams, inp: &GuidanceInputs) -> Phase {
         } else {
             Phase::Transition
         }
-    } else if inp.dynamic_pressure_pa >= 0.97 * p.climb_dynamic_pressure_pa {
+    } else if inp.dynamic_pressure_pa >= 0.97 * laws::q_target_pa(p, inp.mach).0 {
         Phase::ConstantQ
     } else {
         Phase::Climb
@@ -204,7 +204,7 @@ pub fn next_phase(g: &Guidance, c: &Context, inp: &GuidanceInputs) -> Option<Pha
         // pitches up to lift off again) instead of holding q on its wheels.
         Phase::Climb => {
             !inp.on_ground
-                && (inp.dynamic_pressure_pa >= 0.97 * p.climb_dynamic_pressure_pa
+                && (inp.dynamic_pressure_pa >= 0.97 * laws::q_target_pa(p, inp.mach).0
                     || transition_due(g, inp))
         }
         Phase::ConstantQ => transition_due(g, inp),
@@ -253,15 +253,20 @@ pub fn law(g: &mut Guidance, c: &Context, inp: &GuidanceInputs, step_s: f64) -> 
             base * q_max,
         ),
         Phase::ConstantQ => {
-            let e = c.air.q_pa / p.climb_dynamic_pressure_pa - 1.0;
+            let (q_target, dq_dmach) = laws::q_target_pa(&p, inp.mach);
+            let e = c.air.q_pa / q_target - 1.0;
+            // q̇_T/q_T = (dq_T/dM) (V̇/a) / q_T, with a = V/M.
+            let mach_rate_1_s = g.speed_rate_m_s2 * inp.mach / c.air.speed_m_s.max(30.0);
             let gamma = laws::constant_q_gamma(
                 &p,
                 &c.air,
+                q_target,
+                dq_dmach * mach_rate_1_s / q_target,
                 g.speed_rate_m_s2,
                 inp.ambient_temperature_k,
                 g.q_error_integral_s,
             );
-            let bleed = laws::q_limited_factor(&p, c.air.q_pa, p.climb_dynamic_pressure_pa);
+            let bleed = laws::q_limited_factor(&p, c.air.q_pa, q_target);
             // Anti-windup: integrate only while neither the flight-path clamp nor the thrust
             // bleed is acting.
             let clamped = gamma >= p.max_q_flight_path_angle_rad - 1e-9
@@ -369,9 +374,9 @@ fn ascent(
         }
     };
     // Keep the angle of attack inside its limits while the air still matters.
-    let lim = laws::alpha_limit_rad(&p, &c.air);
+    let (lo, hi) = laws::alpha_range_rad(&p, &c.air);
     let pitch = if c.air.q_pa > p.blend_low_dynamic_pressure_pa {
-        pitch.clamp(c.air.gamma_rad - lim, c.air.gamma_rad + lim)
+        pitch.clamp(c.air.gamma_rad + lo, c.air.gamma_rad + hi)
     } else {
         pitch
     };

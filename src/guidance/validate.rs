@@ -213,6 +213,22 @@ impl GuidanceParams {
             p.airbreathing_rocket_mach >= 0.0,
             "must not be negative"
         );
+        crate::rule!(
+            p.transonic_dynamic_pressure_pa,
+            p.transonic_dynamic_pressure_pa > 1e3
+                && p.transonic_dynamic_pressure_pa <= p.max_dynamic_pressure_pa,
+            "must be within 1 kPa..max_dynamic_pressure_pa"
+        );
+        crate::rule!(
+            p.transonic_end_mach,
+            p.transonic_end_mach >= 0.0,
+            "must not be negative"
+        );
+        crate::rule!(
+            p.climb_q_mach,
+            p.climb_q_mach > p.transonic_end_mach,
+            "must be above transonic_end_mach"
+        );
         Ok(())
     }
 }

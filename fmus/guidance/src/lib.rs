@@ -51,6 +51,7 @@ impl CoreModel for Mapping {
             pitch_natural_frequency_rad_s, pitch_damping_ratio, pitch_integral_rate_1_s,
             max_integral_rad_s2, design_mixture_ratio, insertion_throttle,
             airbreathing_equivalence_ratio, airbreathing_rocket_throttle, airbreathing_rocket_mach,
+            transonic_dynamic_pressure_pa, transonic_end_mach, climb_q_mach,
         } }
     }
 

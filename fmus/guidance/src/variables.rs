@@ -28,7 +28,7 @@ arcc::fmi2_variables! {
     q_throttle_gain: Real, Parameter, Fixed, "", start Some(P::DEFAULT.q_throttle_gain), "Throttle reduction per unit relative dynamic-pressure excess";
     pullup_flight_path_angle_rad: Real, Parameter, Fixed, "rad", start Some(P::DEFAULT.pullup_flight_path_angle_rad), "Flight-path angle that ends the pull-up";
     max_alpha_rad: Real, Parameter, Fixed, "rad", start Some(P::DEFAULT.max_alpha_rad), "Largest angle of attack commanded in the air";
-    max_normal_load_factor: Real, Parameter, Fixed, "", start Some(P::DEFAULT.max_normal_load_factor), "Largest normal load factor from lift (g)";
+    max_normal_load_factor: Real, Parameter, Fixed, "", start Some(P::DEFAULT.max_normal_load_factor), "Largest normal load factor (g) of the lift plus the engine normal force thrust_normal_n";
     max_axial_load_factor: Real, Parameter, Fixed, "", start Some(P::DEFAULT.max_axial_load_factor), "Largest axial acceleration in rocket flight (g), by throttling";
     lift_slope_area_m2_rad: Real, Parameter, Fixed, "m2/rad", start Some(P::DEFAULT.lift_slope_area_m2_rad), "Guidance lift model: reference area times lift-curve slope";
     // Parameters: attitude control
@@ -82,4 +82,8 @@ arcc::fmi2_variables! {
     min_throttle: Real, Input, Discrete, "", start Some(arcc::engine::RocketEngineParams::DEFAULT.chamber_pressure_min_pa / arcc::engine::RocketEngineParams::DEFAULT.chamber_pressure_max_pa), min 0.0, max 0.999, "The engine's lowest running throttle (connect from the engine's min_throttle; start: the default engines' 10/100 bar); no throttle command falls inside (0, min_throttle)";
     periapsis_altitude_m: Real, Input, Continuous, "m", start Some(0.0), min -1.0e10, max 1.0e10, "Osculating periapsis altitude above the equatorial radius (from vehicle_dynamics)";
     j2_periapsis_altitude_m: Real, Input, Continuous, "m", start Some(0.0), min -1.0e10, max 1.0e10, "Lowest altitude over one J2 revolution (from vehicle_dynamics): the target periapsis means this; the insertion aims the osculating periapsis higher by periapsis_altitude_m - j2_periapsis_altitude_m";
+    // Added for the Mach schedule of the climb's dynamic pressure (at the end, so earlier value references stay)
+    transonic_dynamic_pressure_pa: Real, Parameter, Fixed, "Pa", start Some(P::DEFAULT.transonic_dynamic_pressure_pa), "Dynamic pressure the constant-q law holds up to transonic_end_mach (the transonic drag rise is crossed at it)";
+    transonic_end_mach: Real, Parameter, Fixed, "", start Some(P::DEFAULT.transonic_end_mach), min 0.0, "Mach number up to which transonic_dynamic_pressure_pa is held";
+    climb_q_mach: Real, Parameter, Fixed, "", start Some(P::DEFAULT.climb_q_mach), "Mach number from which climb_dynamic_pressure_pa is held (the target rises linearly in Mach from transonic_end_mach)";
 }
