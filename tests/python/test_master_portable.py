@@ -62,7 +62,7 @@ def libcosim_run(d: pathlib.Path, step_ns: int, steps: int, names):
     return {n: rows[:, k] for k, n in enumerate(names)}
 
 
-@pytest.mark.parametrize("system,count", [("rocket_ascent", 12), ("master_ascent", 18)])
+@pytest.mark.parametrize("system,count", [("rocket_ascent", 12), ("master_ascent", 20)])
 def test_val_libcosim_applies_the_component_bindings_of_the_ascents(tmp_path, system, count):
     """Every parameter of the ascent's .ssv files reaches the FMUs in libcosim (read back
     after the first step); transition_mach is 4 there, 6 without the binding."""
