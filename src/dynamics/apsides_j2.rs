@@ -59,12 +59,14 @@ pub fn published(r: [f64; 3], v: [f64; 3], osculating: (f64, f64), j2_enabled: b
 /// polar angular momentum h_z (over |h|) within which [`FreeOrbit::published`] keeps the J2
 /// apsides it propagated last. Both are constants of the free motion in the axisymmetric J2
 /// field (Vallado, *Fundamentals of Astrodynamics and Applications*, 4th ed., §9.6), so a
-/// state that keeps them to 1e-10 (the vehicle's own integration holds them to about 1e-14 a
-/// step) is on the same free orbit, whose lowest and highest altitude over the next
-/// revolution differ from the last propagation's only by the secular drift over the time
-/// between (metres per revolution) and the method's 20 m. Thrust and drag change them: a
-/// burn recomputes at every output, the coast at 120–400 km about once a second of flight.
-pub const SAME_FREE_ORBIT_REL: f64 = 1e-10;
+/// state that keeps them is on the same free orbit, whose lowest and highest altitude over
+/// the next revolution differ from the last propagation's only by the secular drift over the
+/// time between (metres per revolution) and the method's 20 m. 1e-8 of the energy is 7 cm of
+/// semi-major axis for a 100 × 400 km orbit (ΔE/E = −Δa/a), and 1e-8 of h_z a like change of
+/// the orbit's shape: far below the method's error. Thrust changes them at once (1 mm/s is
+/// 3e-7 of the energy), so a burn recomputes at every output; the drag of the coast above
+/// 100 km recomputes every few seconds of flight.
+pub const SAME_FREE_ORBIT_REL: f64 = 1e-8;
 
 /// [`published`] with the last propagation kept while the orbit stays the same free orbit
 /// ([`SAME_FREE_ORBIT_REL`]): one revolution of 256 gravity evaluations per output made the
@@ -248,7 +250,7 @@ mod tests {
         let osc = (100e3, 400e3);
         let mut cache = FreeOrbit::default();
         let first = cache.published(r.into(), v.into(), osc, true);
-        // 200 s later on the free orbit (0.02 s steps): energy and h_z kept to 1e-10, so the
+        // 200 s later on the free orbit (0.02 s steps): energy and h_z kept to 1e-8, so the
         // kept value is returned, and it is within the method's 50 m of a fresh propagation.
         let (r1, v1) = coast(r, v, 0.02, 10_000);
         let kept = cache.published(r1.into(), v1.into(), osc, true);

@@ -89,11 +89,12 @@ pub fn compression_p2_p1(mach1: f64, theta_rad: f64, gamma: f64) -> Option<f64> 
 
 /// p2/p1 after a Prandtl–Meyer expansion by `turn_rad ≥ 0` from `mach1 ≥ 1` (0 past ν_max).
 pub fn expansion_p2_p1(mach1: f64, turn_rad: f64, gamma: f64) -> f64 {
-    let nu2 = prandtl_meyer_rad(mach1, gamma) + turn_rad.max(0.0);
+    let nu1 = prandtl_meyer_rad(mach1, gamma);
+    let nu2 = nu1 + turn_rad.max(0.0);
     if nu2 >= prandtl_meyer_max_rad(gamma) {
         return 0.0;
     }
-    let m2 = mach_after_turn(mach1, nu2, gamma);
+    let m2 = mach_after_turn(mach1, nu1, nu2, gamma);
     p0_p(mach1, gamma) / p0_p(m2, gamma)
 }
 
@@ -105,9 +106,11 @@ const PM_MAX_ITERATIONS: usize = 60;
 /// Newton's method on ν in `s = sqrt(M² − 1)`, where `dν/ds = s²(1 − 1/r)/((1 + s²/r)(1 + s²))`
 /// with `r = (γ+1)/(γ−1)`, safeguarded by bisection on the bracket `[s1, s_hi]`; `s_hi`
 /// starts from the large-M expansion `ν ≈ ν_max − (r − 1)/s` (which ν exceeds) and doubles
-/// until it brackets. The same root as [`mach_from_prandtl_meyer`] (Brent) to 1e-12
-/// (test below), in fewer evaluations of ν (quadratic convergence from a bracket).
-fn mach_after_turn(mach1: f64, nu2_rad: f64, gamma: f64) -> f64 {
+/// until it brackets. The first iterate is the tangent's from `s1` with ν(M1) = `nu1_rad`
+/// given, s1 + (ν2 − ν1)/ν'(s1), which the panels' small turns need one or two steps from
+/// (the bracket's midpoint took four to seven). The same root as
+/// [`mach_from_prandtl_meyer`] (Brent) to 1e-12 (test below), in fewer evaluations of ν.
+fn mach_after_turn(mach1: f64, nu1_rad: f64, nu2_rad: f64, gamma: f64) -> f64 {
     let r = (gamma + 1.0) / (gamma - 1.0);
     let rs = r.sqrt();
     let nu = |s: f64| rs * (s / rs).atan() - s.atan();
@@ -119,7 +122,16 @@ fn mach_after_turn(mach1: f64, nu2_rad: f64, gamma: f64) -> f64 {
         }
         hi *= 2.0;
     }
-    let mut s = 0.5 * (lo + hi);
+    let slope = |s: f64| {
+        let s2 = s * s;
+        s2 * (1.0 - 1.0 / r) / ((1.0 + s2 / r) * (1.0 + s2))
+    };
+    let tangent = lo + (nu2_rad - nu1_rad) / slope(lo);
+    let mut s = if tangent > lo && tangent < hi {
+        tangent
+    } else {
+        0.5 * (lo + hi)
+    };
     for _ in 0..PM_MAX_ITERATIONS {
         let f = nu(s) - nu2_rad;
         if f < 0.0 {
@@ -127,9 +139,7 @@ fn mach_after_turn(mach1: f64, nu2_rad: f64, gamma: f64) -> f64 {
         } else {
             hi = s;
         }
-        let s2 = s * s;
-        let d = s2 * (1.0 - 1.0 / r) / ((1.0 + s2 / r) * (1.0 + s2));
-        let mut next = s - f / d;
+        let mut next = s - f / slope(s);
         if !(next > lo && next < hi) {
             next = 0.5 * (lo + hi);
         }
@@ -192,7 +202,7 @@ mod tests {
                 if nu2 >= prandtl_meyer_max_rad(1.4) {
                     continue;
                 }
-                let a = mach_after_turn(m1, nu2, 1.4);
+                let a = mach_after_turn(m1, prandtl_meyer_rad(m1, 1.4), nu2, 1.4);
                 let b = mach_from_prandtl_meyer(nu2, 1.4).unwrap();
                 assert!((a / b - 1.0).abs() < 1e-12, "M1 {m1} turn {turn}: {a} {b}");
             }

@@ -60,20 +60,26 @@ pub struct Exit {
     pub margin: f64,
 }
 
-/// The sonic state for (ṁ, H) of `gas` and its impulse per unit mass flow I*/ṁ.
+/// The sonic state for (ṁ, H) of `gas` and its impulse per unit mass flow I*/ṁ: the root of
+/// f(T) = h0 − h(T) − γ(T) R T/2 (V² = 2(h0 − h) = a²) by Newton's method in T with
+/// f' ≈ −(cp + γR/2) (dγ/dT left out: the iteration still converges, superlinearly for the
+/// slowly varying γ), one property evaluation per iterate where the fixed point
+/// V = a(T(h0 − V²/2)) needed a temperature solve per iterate and 10–15 iterates.
 fn sonic(gas: &Gas, h0: f64, t_guess: f64) -> Result<(f64, f64, f64), ArccError> {
     let r = gas.gas_constant_j_kg_k();
-    let mut t = gas.t_from_h(h0, t_guess)? / 1.15;
-    let mut v = gas.at(t, 1e5).speed_of_sound_m_s;
+    let t0 = gas.t_from_h(h0, t_guess)?;
+    let mut t = t0 / 1.15;
     for _ in 0..SONIC_ITERATIONS {
-        t = gas.t_from_h(h0 - 0.5 * v * v, t)?;
-        let v_new = gas.at(t, 1e5).speed_of_sound_m_s;
-        let done = (v_new - v).abs() < 1e-13 * v;
-        v = v_new;
+        let f = gas.at(t, 1e5);
+        let excess = h0 - f.enthalpy_j_kg - 0.5 * f.gamma * r * t;
+        let next = (t + excess / (f.cp_j_kg_k + 0.5 * f.gamma * r)).clamp(0.3 * t0, t0);
+        let done = (next - t).abs() < 1e-13 * t;
+        t = next;
         if done {
             break;
         }
     }
+    let v = gas.at(t, 1e5).speed_of_sound_m_s;
     Ok((v, t, r * t / v + v))
 }
 

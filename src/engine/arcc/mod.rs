@@ -30,6 +30,7 @@ mod outputs;
 pub mod params;
 pub mod primary;
 mod rocket_phase;
+mod warm_start;
 
 pub use error::ArccError;
 pub use outputs::{ArccOutputs, BurnerReport, Station};
