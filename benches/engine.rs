@@ -13,19 +13,7 @@ use criterion::{criterion_group, criterion_main, Criterion};
 use std::hint::black_box;
 
 fn state(mach: f64) -> ArccInputs {
-    let h = arcc::atmosphere::altitude_for_dynamic_pressure(mach, 50_000.0)
-        .unwrap_or(0.0)
-        .max(0.0);
-    let atm = arcc::atmosphere::ussa1976(h).unwrap();
-    ArccInputs {
-        mach,
-        ambient_pressure_pa: atm.pressure_pa,
-        ambient_temperature_k: atm.temperature_k,
-        alpha_rad: 0.05,
-        throttle: 1.0,
-        mixture_ratio: 6.0,
-        duct_equivalence_ratio: 1.0,
-    }
+    ArccInputs::full_throttle_on_q(mach, 50_000.0, 0.05).unwrap()
 }
 
 fn benches(c: &mut Criterion) {

@@ -31,7 +31,7 @@
 //! and 0.4 MN of normal force.
 
 use arcc::aero::{Aerodynamics, FlightCondition, Vehicle};
-use arcc::atmosphere::{altitude_for_dynamic_pressure, ussa1976};
+use arcc::atmosphere::altitude_for_dynamic_pressure;
 use arcc::engine::arcc::{inlet, ArccInputs, Warm};
 use arcc::engine::{ArccEngine, ArccParams, OperatingPhase};
 
@@ -73,23 +73,10 @@ fn balance(mach: f64, q_pa: f64, alpha_deg: f64) -> Balance {
     let p = ArccParams::DEFAULT;
     let alpha = alpha_deg.to_radians();
     let h = altitude_for_dynamic_pressure(mach, q_pa).unwrap();
-    let atm = ussa1976(h).unwrap();
-    let (p_inf, t_inf) = (atm.pressure_pa, atm.temperature_k);
+    let x = ArccInputs::full_throttle_at(mach, h, alpha).unwrap();
+    let (p_inf, t_inf) = (x.ambient_pressure_pa, x.ambient_temperature_k);
     let engine = ArccEngine::new(p).unwrap();
-    let out = engine
-        .evaluate(
-            &ArccInputs {
-                mach,
-                ambient_pressure_pa: p_inf,
-                ambient_temperature_k: t_inf,
-                alpha_rad: alpha,
-                throttle: 1.0,
-                mixture_ratio: 6.0,
-                duct_equivalence_ratio: 1.0,
-            },
-            &mut Warm::default(),
-        )
-        .unwrap();
+    let out = engine.evaluate(&x, &mut Warm::default()).unwrap();
     assert_eq!(
         out.operating_phase,
         OperatingPhase::Scram,

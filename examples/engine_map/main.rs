@@ -35,16 +35,7 @@ fn main() -> anyhow::Result<()> {
             let h = arcc::atmosphere::altitude_for_dynamic_pressure(mach, q)
                 .unwrap_or(0.0)
                 .max(0.0);
-            let atm = arcc::atmosphere::ussa1976(h)?;
-            let x = ArccInputs {
-                mach,
-                ambient_pressure_pa: atm.pressure_pa,
-                ambient_temperature_k: atm.temperature_k,
-                alpha_rad: 0.0,
-                throttle: 1.0,
-                mixture_ratio: 6.0,
-                duct_equivalence_ratio: 1.0,
-            };
+            let x = ArccInputs::full_throttle_at(mach, h, 0.0)?;
             let o = match engine.evaluate(&x, &mut warm) {
                 Ok(o) => o,
                 Err(e) => {

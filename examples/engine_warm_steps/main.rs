@@ -12,36 +12,20 @@
 
 use arcc::engine::arcc::{ArccInputs, Warm};
 use arcc::engine::{ArccEngine, ArccParams};
-/// Full throttle, O/F 6, φ 1, α 0.05 rad on q = 50 kPa at `mach` (sea level below M 0.3).
-fn state(mach: f64) -> ArccInputs {
-    let h = arcc::atmosphere::altitude_for_dynamic_pressure(mach, 50_000.0)
-        .unwrap_or(0.0)
-        .max(0.0);
-    let atm = arcc::atmosphere::ussa1976(h).unwrap();
-    ArccInputs {
-        mach,
-        ambient_pressure_pa: atm.pressure_pa,
-        ambient_temperature_k: atm.temperature_k,
-        alpha_rad: 0.05,
-        throttle: 1.0,
-        mixture_ratio: 6.0,
-        duct_equivalence_ratio: 1.0,
-    }
-}
-fn main() {
-    let m0: f64 = std::env::args().nth(1).unwrap().parse().unwrap();
-    let n: usize = std::env::args()
-        .nth(2)
-        .map(|s| s.parse().unwrap())
-        .unwrap_or(200);
-    let engine = ArccEngine::new(ArccParams::DEFAULT).unwrap();
-    let mut w = Warm::default();
+
+fn main() -> Result<(), Box<dyn std::error::Error>> {
+    let usage = "usage: engine_warm_steps MACH [N]";
+    let arg = |i: usize| std::env::args().nth(i);
+    let m0: f64 = arg(1).ok_or(usage)?.parse().map_err(|_| usage)?;
+    let n: u32 = arg(2).map_or(Ok(200), |s| s.parse()).map_err(|_| usage)?;
+    let engine = ArccEngine::new(ArccParams::DEFAULT)?;
+    let mut warm = Warm::default();
     let mut sum = 0.0;
     for k in 0..=n {
-        let o = engine
-            .evaluate(&state(m0 + 0.001 * k as f64), &mut w)
-            .unwrap();
-        sum += o.thrust_axial_n;
+        // Full throttle, O/F 6, φ 1, α 0.05 rad on q = 50 kPa (sea level below about M 0.3).
+        let x = ArccInputs::full_throttle_on_q(m0 + 0.001 * f64::from(k), 50_000.0, 0.05)?;
+        sum += engine.evaluate(&x, &mut warm)?.thrust_axial_n;
     }
     println!("{sum}");
+    Ok(())
 }

@@ -129,35 +129,17 @@ mod tests {
 
     #[test]
     fn non_negative_side_is_respected() {
-        // Increasing f: the accepted point lies at or right of the root.
+        // Increasing f: the accepted point lies at or right of the root; decreasing f: at or
+        // left of it.
         let root = 0.7;
-        let r = newton_near(
-            |x| x - root,
-            0.5,
-            1.0,
-            0.0,
-            1.0,
-            1e-9,
-            0.0,
-            6,
-            Side::NonNegative,
-        )
-        .unwrap();
-        assert!(r.x >= root && r.x - root < 1e-9, "{r:?}");
-        // Decreasing f: at or left of it.
-        let r = newton_near(
-            |x| root - x,
-            0.9,
-            -1.0,
-            0.0,
-            1.0,
-            1e-9,
-            0.0,
-            6,
-            Side::NonNegative,
-        )
-        .unwrap();
-        assert!(r.x <= root && root - r.x < 1e-9, "{r:?}");
+        for (sign, guess) in [(1.0, 0.5), (-1.0, 0.9)] {
+            let f = |x: f64| sign * (x - root);
+            let r = newton_near(f, guess, sign, 0.0, 1.0, 1e-9, 0.0, 6, Side::NonNegative).unwrap();
+            assert!(
+                sign * (r.x - root) >= 0.0 && (r.x - root).abs() < 1e-9,
+                "{r:?}"
+            );
+        }
     }
 
     #[test]

@@ -24,6 +24,7 @@ pub mod duct;
 mod error;
 pub mod gas;
 pub mod inlet;
+mod inputs;
 mod isentrope;
 pub mod nozzle;
 mod outputs;
@@ -33,6 +34,7 @@ mod rocket_phase;
 mod warm_start;
 
 pub use error::ArccError;
+pub use inputs::DESIGN_MIXTURE_RATIO;
 pub use outputs::{ArccOutputs, BurnerReport, Station};
 pub use params::ArccParams;
 
