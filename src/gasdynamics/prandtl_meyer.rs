@@ -4,11 +4,7 @@
 //! * `ν(M) = sqrt((γ+1)/(γ−1)) atan sqrt((γ−1)(M²−1)/(γ+1)) − atan sqrt(M²−1)` (NACA Report
 //!   1135 eq. 171; Anderson, *Modern Compressible Flow*, 3rd ed., eq. 4.44).
 //! * Its supremum as M → ∞: `ν_max = (π/2)(sqrt((γ+1)/(γ−1)) − 1)` (130.45° for γ = 1.4).
-//! * The inverse `M(ν)` by Newton's method on the analytic slope
-//!   `dν/dM = sqrt(M²−1) / (M (1 + (γ−1)M²/2))` (Anderson, eq. 4.43 with dν = sqrt(M²−1) dV/V),
-//!   started from Hall's rational approximation (I. M. Hall, *Aeronautical Journal* 79, 1975,
-//!   for γ = 1.4, used as a guess whatever γ) and safeguarded by bisection on a bracket;
-//!   Brent's method on `[1, M_hi]`, `M_hi` doubled until it brackets, if that fails.
+//! * The inverse `M(ν)` by Brent's method on `[1, M_hi]`, `M_hi` doubled until it brackets.
 //!
 //! ```
 //! use arcc::gasdynamics::prandtl_meyer;
@@ -60,9 +56,6 @@ pub fn mach_from_prandtl_meyer(nu_rad: f64, gamma: f64) -> Result<f64, GasdynErr
     if nu_rad == 0.0 {
         return Ok(1.0);
     }
-    if let Some(m) = newton_inverse(nu_rad, g) {
-        return Ok(m);
-    }
     let mut hi = 2.0;
     while prandtl_meyer_rad(hi, g) < nu_rad {
         if hi >= MACH_SEARCH_MAX {
@@ -75,52 +68,6 @@ pub fn mach_from_prandtl_meyer(nu_rad: f64, gamma: f64) -> Result<f64, GasdynErr
     }
     let f = |m: f64| prandtl_meyer_rad(m, g) - nu_rad;
     Ok(brent(f, 1.0, hi, 0.0, MAX_ITERATIONS)?.x)
-}
-
-/// Newton iterations of [`newton_inverse`] before it gives up (it needs 2–4 from Hall's
-/// guess; the hypersonic panels of the aerodynamics call it for every expansion).
-const NEWTON_ITERATIONS: usize = 30;
-
-/// Newton's method for M(ν) on `ν(M) − ν`, kept inside a bracket [lo, hi] that every
-/// evaluation narrows (a step outside it bisects). It stops when a step is below 2 ulps of
-/// M; `None` when the iterations run out (the caller then brackets).
-fn newton_inverse(nu_rad: f64, gamma: f64) -> Option<f64> {
-    // Hall (1975): y = (ν/ν_max)^(2/3), M ≈ (1 + A y + B y² + C y³)/(1 + D y + E y²).
-    let y = (nu_rad / prandtl_meyer_max_rad(gamma)).powf(2.0 / 3.0);
-    let guess =
-        (1.0 + y * (1.3604 + y * (0.0962 - 0.5127 * y))) / (1.0 + y * (-0.6722 - 0.3278 * y));
-    let (mut lo, mut hi) = (1.0, MACH_SEARCH_MAX);
-    let mut m = if guess.is_finite() && guess > 1.0 {
-        guess.min(1e6)
-    } else {
-        2.0
-    };
-    for _ in 0..NEWTON_ITERATIONS {
-        let f = prandtl_meyer_rad(m, gamma) - nu_rad;
-        if f == 0.0 {
-            return Some(m);
-        }
-        if f < 0.0 {
-            lo = m;
-        } else {
-            hi = m;
-        }
-        let m2 = m * m;
-        let slope = (m2 - 1.0).sqrt() / (m * (1.0 + 0.5 * (gamma - 1.0) * m2));
-        let mut next = m - f / slope;
-        if !(next > lo && next < hi) {
-            next = if hi < MACH_SEARCH_MAX {
-                0.5 * (lo + hi)
-            } else {
-                2.0 * lo
-            };
-        }
-        if (next - m).abs() <= 2.0 * f64::EPSILON * m {
-            return Some(next);
-        }
-        m = next;
-    }
-    None
 }
 
 #[cfg(test)]
@@ -137,24 +84,5 @@ mod tests {
         assert!((prandtl_meyer_max_rad(1.4).to_degrees() - 130.454).abs() < 1e-3);
         assert!(mach_from_prandtl_meyer(-0.1, 1.4).is_err());
         assert!(mach_from_prandtl_meyer(prandtl_meyer_max_rad(1.4), 1.4).is_err());
-    }
-
-    #[test]
-    fn newton_agrees_with_the_bracketed_root() {
-        // Against Brent on [1, 2^k] to machine precision: within 1e-13 of M from M 1.0001 to
-        // 1e4 (a few ulps of ν over the slope; the slope vanishes at M = 1 and as M grows).
-        for &g in &[1.1, 1.25, 1.4, 5.0 / 3.0] {
-            for k in 0..200 {
-                let m = 1.0 + 10f64.powf(-4.0 + 8.0 * f64::from(k) / 200.0);
-                let nu = prandtl_meyer_rad(m, g);
-                let newton = newton_inverse(nu, g).unwrap();
-                let f = |x: f64| prandtl_meyer_rad(x, g) - nu;
-                let reference = brent(f, 1.0, 2.0 * m + 1.0, 0.0, 200).unwrap().x;
-                assert!(
-                    (newton / reference - 1.0).abs() < 1e-12,
-                    "{g} {m} {newton} {reference}"
-                );
-            }
-        }
     }
 }
