@@ -132,24 +132,13 @@ pub fn j2_apsides_with_steps(
     let a = -GM_M3_S2 / (2.0 * energy);
     let period = std::f64::consts::TAU * (a * a * a / GM_M3_S2).sqrt();
     let h = period / steps as f64;
-    let f = |x: &Vector3<f64>| acceleration(x, true);
     let (mut x, mut u) = (*r, *v);
     // The extremes so far with their neighbours: (before, at, after) radii.
     let r0 = x.norm();
     let mut low = Extreme::new(r0);
     let mut high = Extreme::new(r0);
     for _ in 0..steps {
-        // RK4 on (x, u)' = (u, g(x)).
-        let k1x = u;
-        let k1u = f(&x);
-        let k2x = u + k1u * (0.5 * h);
-        let k2u = f(&(x + k1x * (0.5 * h)));
-        let k3x = u + k2u * (0.5 * h);
-        let k3u = f(&(x + k2x * (0.5 * h)));
-        let k4x = u + k3u * h;
-        let k4u = f(&(x + k3x * h));
-        x += (k1x + k2x * 2.0 + k3x * 2.0 + k4x) * (h / 6.0);
-        u += (k1u + k2u * 2.0 + k3u * 2.0 + k4u) * (h / 6.0);
+        (x, u) = free_step(&x, &u, h);
         let rn = x.norm();
         low.push(rn, |a, b| a < b);
         high.push(rn, |a, b| a > b);
@@ -158,6 +147,24 @@ pub fn j2_apsides_with_steps(
         periapsis_altitude_m: low.refined() - EQUATORIAL_RADIUS_M,
         apoapsis_altitude_m: high.refined() - EQUATORIAL_RADIUS_M,
     })
+}
+
+/// One classical RK4 step of `h` seconds of the free orbit, (x, u)' = (u, g(x)) with point
+/// mass + J2 gravity: the new position and velocity.
+fn free_step(x: &Vector3<f64>, u: &Vector3<f64>, h: f64) -> (Vector3<f64>, Vector3<f64>) {
+    let f = |x: &Vector3<f64>| acceleration(x, true);
+    let k1x = *u;
+    let k1u = f(x);
+    let k2x = u + k1u * (0.5 * h);
+    let k2u = f(&(x + k1x * (0.5 * h)));
+    let k3x = u + k2u * (0.5 * h);
+    let k3u = f(&(x + k2x * (0.5 * h)));
+    let k4x = u + k3u * h;
+    let k4u = f(&(x + k3x * h));
+    (
+        x + (k1x + k2x * 2.0 + k3x * 2.0 + k4x) * (h / 6.0),
+        u + (k1u + k2u * 2.0 + k3u * 2.0 + k4u) * (h / 6.0),
+    )
 }
 
 /// A running extreme of the sampled radii with the samples either side of it.
@@ -229,19 +236,9 @@ mod tests {
         )
     }
 
-    /// RK4 with point mass + J2 from (r, v) for `n` steps of `h` seconds: the free orbit.
+    /// `n` RK4 steps of `h` seconds of the free orbit from (r, v).
     fn coast(r: Vector3<f64>, v: Vector3<f64>, h: f64, n: usize) -> (Vector3<f64>, Vector3<f64>) {
-        let f = |x: &Vector3<f64>| acceleration(x, true);
-        let (mut x, mut u) = (r, v);
-        for _ in 0..n {
-            let (k1x, k1u) = (u, f(&x));
-            let (k2x, k2u) = (u + k1u * (0.5 * h), f(&(x + k1x * (0.5 * h))));
-            let (k3x, k3u) = (u + k2u * (0.5 * h), f(&(x + k2x * (0.5 * h))));
-            let (k4x, k4u) = (u + k3u * h, f(&(x + k3x * h)));
-            x += (k1x + k2x * 2.0 + k3x * 2.0 + k4x) * (h / 6.0);
-            u += (k1u + k2u * 2.0 + k3u * 2.0 + k4u) * (h / 6.0);
-        }
-        (x, u)
+        (0..n).fold((r, v), |(x, u), _| free_step(&x, &u, h))
     }
 
     #[test]
