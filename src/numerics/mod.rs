@@ -8,5 +8,5 @@
 mod newton;
 mod root;
 
-pub use newton::{newton_near, Side, Trail};
+pub use newton::{newton_near, Side, Trail, WARM_START_POINTS};
 pub use root::{brent, brent_near, Root, RootError};

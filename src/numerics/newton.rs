@@ -5,6 +5,13 @@
 
 use super::Root;
 
+/// Points a warm start gives [`newton_near`] before its caller brackets: the guess, one
+/// Newton step, and two more for a step that lands on the wrong side or a slope that has
+/// moved. From a guess and slope carried over one macro step (the engine's closures, its
+/// burner exit and its ejector match) two or three suffice; a fourth failing means the root
+/// has moved too far for the warm start, and bracketing is cheaper than more steps.
+pub const WARM_START_POINTS: usize = 4;
+
 /// Which tried point may be returned.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Side {

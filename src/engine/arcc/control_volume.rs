@@ -192,10 +192,6 @@ fn sonic_speed(
 /// is flat, and that noise over its slope is a few 1e-9 m/s, above the speed tolerance.
 const FLUX_ROUNDING: f64 = 1e-13;
 
-/// Points the exit root tries by Newton's method from the flux's quadratic model before it
-/// brackets (two or three in a warm step).
-const EXIT_NEWTON_POINTS: usize = 4;
-
 /// The equilibrium exit of the unburnt mixture `unburnt` (its element budget) with mass flow
 /// `mdot`, impulse `impulse_n` and total enthalpy `h0` through `area_m2`, on `branch`.
 ///
@@ -220,12 +216,12 @@ pub fn equilibrium_exit(
     let elements = ElementBudget::from_moles_per_kg(unburnt.moles_per_kg());
     let v_top = impulse_n / mdot;
     // The last speed tried, its state (the next solve's warm start) and its flux.
-    let mut at = Tried {
+    let mut at = LastSpeed {
         state: hints.equilibrium.take(),
         v: f64::NAN,
-        flux: (f64::NAN, f64::NAN),
+        flux: f64::NAN,
     };
-    let state = |v: f64, at: &mut Tried| -> Result<f64, ArccError> {
+    let state = |v: f64, at: &mut LastSpeed| -> Result<f64, ArccError> {
         let p = (impulse_n - mdot * v) / area_m2;
         let h = h0 - 0.5 * v * v;
         let s = equilibrium_warm_or_cold(
@@ -238,13 +234,13 @@ pub fn equilibrium_exit(
         at.v = f64::NAN;
         let s = s?;
         let a = s.speed_of_sound_m_s;
-        at.flux = (v, s.density_kg_m3 * v * area_m2 / mdot - 1.0);
+        at.flux = s.density_kg_m3 * v * area_m2 / mdot - 1.0;
         (at.state, at.v) = (Some(s), v);
         Ok(a)
     };
     // A speed whose static state lies below the species data passes nothing.
-    let flux = |v: f64, at: &mut Tried| match state(v, at) {
-        Ok(_) => at.flux.1,
+    let flux = |v: f64, at: &mut LastSpeed| match state(v, at) {
+        Ok(_) => at.flux,
         Err(_) => -1.0,
     };
     // The sonic point, where the flux is largest; the previous sonic speed starts it.
@@ -254,7 +250,7 @@ pub fn equilibrium_exit(
         .unwrap_or(0.3 * v_top);
     let (v_s, evaluated) = sonic_speed(start, 0.999 * v_top, |v| state(v, &mut at).ok());
     let margin = if evaluated && at.v == v_s {
-        at.flux.1
+        at.flux
     } else {
         flux(v_s, &mut at)
     };
@@ -305,7 +301,7 @@ pub fn equilibrium_exit(
                 hi,
                 tol,
                 FLUX_ROUNDING,
-                EXIT_NEWTON_POINTS,
+                crate::numerics::WARM_START_POINTS,
                 crate::numerics::Side::Any,
             )
         });
@@ -343,8 +339,8 @@ pub fn equilibrium_exit(
 
 /// The exit search's last speed tried: its equilibrium (also the next solve's warm start),
 /// the speed it is at (NaN after a failed solve) and the flux there.
-struct Tried {
+struct LastSpeed {
     state: Option<EquilibriumState>,
     v: f64,
-    flux: (f64, f64),
+    flux: f64,
 }

@@ -198,10 +198,7 @@ pub fn ram(
     let mut p0 = x;
     let mut duct = tried
         .solution_at(x)
-        .ok_or(ArccError::NotConverged {
-            what: "ram closure",
-        })
-        .or_else(|_| solve(d, air, p0, Branch::Subsonic, 1.0, warm));
+        .map_or_else(|| solve(d, air, p0, Branch::Subsonic, 1.0, warm), Ok);
     for k in 1..=40 {
         if duct.is_ok() {
             break;
@@ -324,10 +321,7 @@ pub fn ejector(
     let mut air = x;
     let mut duct = tried
         .solution_at(x)
-        .ok_or(ArccError::NotConverged {
-            what: "ejector closure",
-        })
-        .or_else(|_| solve(d, air, p0, Branch::Subsonic, 1.0, warm));
+        .map_or_else(|| solve(d, air, p0, Branch::Subsonic, 1.0, warm), Ok);
     for _ in 0..40 {
         if duct.is_ok() {
             break;

@@ -183,7 +183,7 @@ pub fn solve(
                 hi,
                 tol,
                 0.0,
-                4,
+                crate::numerics::WARM_START_POINTS,
                 crate::numerics::Side::Any,
             )
         });

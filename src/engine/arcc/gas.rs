@@ -263,15 +263,10 @@ impl Flow {
         })
     }
 
-    /// Stagnation temperature and pressure (K, Pa): the isentrope to V = 0.
+    /// Stagnation temperature and pressure (K, Pa): the isentrope to V = 0
+    /// ([`super::isentrope::stagnation`]).
     pub fn stagnation(&self) -> Result<(f64, f64), ArccError> {
-        let f = self.props();
-        let h0 = f.enthalpy_j_kg + 0.5 * self.v_m_s * self.v_m_s;
-        let t0 = self.gas.t_from_h(h0, self.t_k)?;
-        // p0 from s(T0, p0) = s: s(T0, p) = s(T0, 1 bar) − R ln(p/1 bar).
-        let s_ref = self.gas.at(t0, 1e5).entropy_j_kg_k;
-        let p0 = 1e5 * ((s_ref - f.entropy_j_kg_k) / self.gas.gas_constant_j_kg_k()).exp();
-        Ok((t0, p0))
+        super::isentrope::stagnation(self)
     }
 
     /// The stagnation state of a stream of `gas`: at rest at (T0, p0), mass flow

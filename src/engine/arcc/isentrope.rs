@@ -91,6 +91,13 @@ impl Isentrope {
     }
 }
 
+/// The stagnation temperature and pressure (K, Pa) of the stream `f`: its isentrope at V = 0.
+pub fn stagnation(f: &Flow) -> Result<(f64, f64), ArccError> {
+    let ise = Isentrope::of(f);
+    let t0 = ise.t0(f.t_k)?;
+    Ok((t0, ise.at(t0).p_pa))
+}
+
 /// The isentropic sonic state of the stream `f` (the throat of its stream tube).
 pub fn sonic(f: &Flow) -> Result<Flow, ArccError> {
     let ise = Isentrope::of(f);

@@ -122,6 +122,15 @@ pub struct Warm {
     pub burner: ExitWarm,
 }
 
+impl Warm {
+    /// Drops the closure's unknowns and slope (a phase without a closure: engine off, rocket).
+    fn forget_closure(&mut self) {
+        self.unknown = None;
+        self.unknown_before = None;
+        self.slope = None;
+    }
+}
+
 impl ArccEngine {
     /// Validates the geometry and tabulates the rockets.
     pub fn new(params: ArccParams) -> Result<Self, ArccError> {
@@ -158,9 +167,7 @@ impl ArccEngine {
         let p = &self.params;
         if x.throttle <= 0.0 {
             warm.phase = None;
-            warm.unknown = None;
-            warm.unknown_before = None;
-            warm.slope = None;
+            warm.forget_closure();
             return Ok(ArccOutputs::off());
         }
         let pc = crate::engine::throttle::chamber_pressure_pa(
@@ -250,9 +257,7 @@ impl ArccEngine {
         };
         let Some((c, inl)) = closed else {
             warm.phase = Some(OperatingPhase::Rocket);
-            warm.unknown = None;
-            warm.unknown_before = None;
-            warm.slope = None;
+            warm.forget_closure();
             return Ok(self.rocket(&prim, x, rockets_alone));
         };
         warm.unknown_before = if warm.phase == Some(c.phase) {

@@ -44,9 +44,16 @@ impl Hint {
     }
 }
 
-/// The root of `residual` near `hint` within `[lo, hi]` when a hint is given: Newton's
-/// steps from the previous slope first ([`crate::numerics::newton_near`]), then a sign change searched near
-/// the guess. `None` sends the caller to its full-bracket search.
+/// The root of `residual` near `hint` within `[lo, hi]` when a hint is given: Newton's steps
+/// from the previous slope first ([`crate::numerics::newton_near`]), then a sign change
+/// searched near the guess. `None` sends the caller to its full-bracket search.
+///
+/// The extrapolated guess is within about 1e-7 of the root on a smooth trajectory and the
+/// slope changes by about 1e-3 between macro steps, so one Newton step lands within about
+/// 1e-10: two or three duct solutions where a bracket and Brent took five to seven. The
+/// closures' residuals are non-negative where the duct has a solution (below the choking
+/// limit), so the root is taken on that side ([`crate::numerics::Side::NonNegative`]) and its
+/// solution is one already solved.
 pub(super) fn near_root(
     residual: &mut impl FnMut(f64) -> f64,
     hint: Option<Hint>,
@@ -64,7 +71,7 @@ pub(super) fn near_root(
             hi,
             tol,
             0.0,
-            NEWTON_POINTS,
+            crate::numerics::WARM_START_POINTS,
             crate::numerics::Side::NonNegative,
         )
     };
@@ -74,16 +81,6 @@ pub(super) fn near_root(
     let r = crate::numerics::brent_near(residual, h.guess, h.step, lo, hi, tol, MAX_ITER);
     r.ok().map(|r| r.x)
 }
-
-/// Points a warm closure tries by Newton's method ([`crate::numerics::newton_near`]) before
-/// it brackets: two in the usual warm step (the guess and one Newton step), three when that
-/// step lands on the choked side. The extrapolated guess is within about 1e-7 of the root
-/// on a smooth trajectory and the slope changes by about 1e-3 between macro steps, so one
-/// step lands within about 1e-10: two or three duct solutions where a bracket and Brent
-/// took five to seven. The closures' residuals are non-negative where the duct has a
-/// solution (below the choking limit), so the root is taken on that side
-/// ([`crate::numerics::Side::NonNegative`]) and its solution is one already solved.
-const NEWTON_POINTS: usize = 4;
 
 /// The duct solutions a closure has tried: the residual at each unknown and the last
 /// solution the duct had, so that the root's own solution is not solved again, and the
