@@ -3,7 +3,7 @@
 //! the thermochemistry core's rocket with the same total expansion, sea-level static
 //! operation, and finite outputs over the envelope.
 
-use arcc::engine::arcc::{inlet, ArccInputs, Warm};
+use arcc::engine::arcc::{inlet, ArccInputs, EjectorConstraint, Warm};
 use arcc::engine::{ArccEngine, ArccParams, OperatingPhase};
 use arcc::thermo::{rocket_performance, RocketInput};
 
@@ -120,6 +120,7 @@ fn prop_envelope_gives_finite_outputs_or_a_named_error() {
         (seed >> 11) as f64 / (1u64 << 53) as f64
     };
     let mut counts = [0usize; 5];
+    let mut unexpanded = 0;
     for _ in 0..10_000 {
         let h = 150_000.0 * rnd();
         let atm = arcc::atmosphere::ussa1976(h).unwrap();
@@ -141,6 +142,27 @@ fn prop_envelope_gives_finite_outputs_or_a_named_error() {
                     }
                 }
                 counts[o.operating_phase as usize] += 1;
+                // A subsonic exit leaves the duct at p∞; a jet still above p∞ at the duct's
+                // end must expand on the ramp. The two exceptions are the dual-mode states the
+                // 1-D model does not resolve (a shock inside the burner): the ram's normal-shock
+                // fallback, and the ejector at the Fabri limit whose supersonic burner chokes.
+                let e = &o.stations[7];
+                if o.air_flow_kg_s > 0.0
+                    && e.p_pa > x.ambient_pressure_pa * (1.0 + 1e-6)
+                    && e.area_m2 <= o.stations[6].area_m2
+                {
+                    assert!(
+                        matches!(
+                            o.constraint,
+                            EjectorConstraint::NormalShock | EjectorConstraint::FabriLimit
+                        ),
+                        "{:?} {:?}: the exit leaves at {} Pa, above p∞, unexpanded, at {x:?}",
+                        o.operating_phase,
+                        o.constraint,
+                        e.p_pa
+                    );
+                    unexpanded += 1;
+                }
             }
             Err(e) => {
                 assert!(!e.to_string().is_empty());
@@ -152,7 +174,7 @@ fn prop_envelope_gives_finite_outputs_or_a_named_error() {
         }
     }
     eprintln!(
-        "ejector {}, ram {}, scram {}, rocket {}, errors {}",
+        "ejector {}, ram {}, scram {}, rocket {}, errors {}; dual-mode exits left unexpanded {unexpanded}",
         counts[0], counts[1], counts[2], counts[3], counts[4]
     );
 }
@@ -364,5 +386,35 @@ fn regress_warm_evaluations_agree_at_the_thermal_choke() {
         let again = engine.evaluate(&x, &mut warm).unwrap();
         let rel = (again.thrust_axial_n / first.thrust_axial_n - 1.0).abs();
         assert!(rel < 1e-10, "evaluation {k}: thrust moved by {rel:e}");
+    }
+}
+
+/// Along q = 25 kPa from M 1 to 4.5, flown warm in increasing Mach as an ascent would, the
+/// thrust never falls by more than 1 % from one 0.1 Mach step to the next (in scram it falls
+/// by 0.3-0.4 % a step as the capture per unit q falls). Until 2026-12-15 two closures landed
+/// on a jump of their residual, where the air chokes beside the plume (the Fabri limit): the
+/// ejector reported `PressureMatch` with a subsonic exit at up to 35 times p∞ left unexpanded
+/// (thrust −9.5 % at M 1.2), and the ram a thermal choke that was not one (−24 % at M 2.6).
+#[test]
+fn regress_q_25_kpa_has_no_thrust_drops_from_jump_roots() {
+    let engine = ArccEngine::new(ArccParams::DEFAULT).unwrap();
+    let mut warm = Warm::default();
+    let mut prev: Option<(f64, f64)> = None;
+    for i in 10..=45 {
+        let mach = 0.1 * f64::from(i);
+        let h = arcc::atmosphere::altitude_for_dynamic_pressure(mach, 25_000.0).unwrap();
+        let x = ArccInputs::full_throttle_at(mach, h, 0.0).unwrap();
+        let o = engine.evaluate(&x, &mut warm).unwrap();
+        assert_ne!(o.constraint, EjectorConstraint::PressureMatch, "M {mach}");
+        if let Some((m, f)) = prev {
+            assert!(
+                o.thrust_axial_n > 0.99 * f,
+                "M {m:.1} → {mach:.1} ({:?}, {:?}): thrust {f} → {}",
+                o.operating_phase,
+                o.constraint,
+                o.thrust_axial_n
+            );
+        }
+        prev = Some((mach, o.thrust_axial_n));
     }
 }

@@ -15,7 +15,7 @@
 //! solution stops existing.
 
 use super::control_volume::ExitWarm;
-use super::duct::{solve, DuctInputs, DuctSolution};
+use super::duct::{solve, Branches, DuctInputs, DuctSolution, FABRI};
 use super::gas::Branch;
 use super::inlet::InletState;
 pub use super::warm_start::Hint;
@@ -49,6 +49,11 @@ pub struct Closed {
 /// Weight of the burner's choking margin against the exit's pressure excess p5/p∞ − 1 in the
 /// ejector's residual: margins are a few per cent where pressure excesses are of order one.
 const MARGIN_WEIGHT: f64 = 100.0;
+
+/// A closure's root where the burner's choking margin (or the ejector's exit pressure excess)
+/// is above this is a jump of the residual to a choked air passage, not the condition sought.
+/// A true root's margin is below the root tolerance times the residual's slope, 1e-9 or less.
+const JUMP_MARGIN: f64 = 1e-6;
 
 fn is_choke(e: &ArccError) -> bool {
     matches!(e, ArccError::Choked { .. } | ArccError::ThermalChoke { .. })
@@ -207,6 +212,12 @@ pub fn ram(
         duct = solve(d, air, p0, Branch::Subsonic, 1.0, warm);
     }
     let duct = duct?;
+    if duct.margin > JUMP_MARGIN {
+        // The root is a jump of the residual, not the thermal choke: just below this total
+        // pressure the air chokes beside the plume (the Fabri limit) while the burner is
+        // still unchoked. No shock train chokes the burner here: ram does not close.
+        return Ok(None);
+    }
     Ok(Some(Closed {
         phase: OperatingPhase::Ram,
         duct,
@@ -329,13 +340,33 @@ pub fn ejector(
         air *= 1.0 - 1e-9;
         duct = solve(d, air, p0, Branch::Subsonic, 1.0, warm);
     }
-    let duct = duct?;
-    // At the root the burner is either at its choking limit (the exit is sonic in
-    // equilibrium) or the exit pressure matches p∞.
-    let constraint = if duct.margin < 1e-6 {
+    let mut duct = duct?;
+    // At the root the burner is at its choking limit (the exit is sonic in equilibrium), or
+    // the exit pressure matches p∞, or neither: the root is a jump of the residual where the
+    // air chokes beside the plume (the Fabri limit) or beside the struts with the exit still
+    // above p∞ and unchoked.
+    let constraint = if duct.margin < JUMP_MARGIN {
         EjectorConstraint::ExitChoked
-    } else {
+    } else if (duct.burned_5.p_pa / p_inf_pa - 1.0).abs() < JUMP_MARGIN {
         EjectorConstraint::PressureMatch
+    } else {
+        let more = solve(d, air * (1.0 + 1e-8), p0, Branch::Subsonic, 1.0, warm);
+        let strut = matches!(more, Err(ArccError::Choked { station, .. }) if station != FABRI);
+        // Fabri's supersonic regime: the air choked beside the plume, the mixed flow stays
+        // supersonic and the back pressure no longer reaches upstream (a subsonic exit above
+        // p∞ cannot leave the duct).
+        let fabri = Branches {
+            air: Branch::Subsonic,
+            mixed: Branch::Supersonic,
+        };
+        if let Ok(sup) = solve(d, air, p0, fabri, 1.0, warm) {
+            duct = sup;
+        }
+        if strut {
+            EjectorConstraint::StrutChoke
+        } else {
+            EjectorConstraint::FabriLimit
+        }
     };
     Ok(Some(Closed {
         phase: OperatingPhase::Ejector,

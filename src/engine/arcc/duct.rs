@@ -28,6 +28,9 @@ use super::{ArccError, ArccParams};
 use crate::aero::friction::{cf_compressible, reynolds_number};
 use crate::thermo::ElementBudget;
 
+/// The station named by the [`ArccError::Choked`] of the air at the Fabri limit.
+pub const FABRI: &str = "ejector (Fabri limit)";
+
 /// H2 mass per kg of air at stoichiometry: 2 × 2.016 g per 31.998 g O2, O2 mass fraction
 /// 0.2314 in dry air.
 pub const STOICHIOMETRIC_H2_AIR: f64 = 0.029_16;
@@ -65,6 +68,10 @@ pub struct DuctSolution {
     pub burned_5: Flow,
     /// Choking margin of the burner exit.
     pub margin: f64,
+    /// The branch of the mixed and burned flow (stations 4 and 5). A supersonic exit expands
+    /// on the ramp even where its frozen Mach number is just below 1 (its equilibrium Mach
+    /// number is not).
+    pub mixed_branch: Branch,
     /// Duct hydrogen injected (kg/s).
     pub duct_fuel_kg_s: f64,
     /// Transpiration coolant hydrogen (kg/s).
@@ -75,6 +82,25 @@ pub struct DuctSolution {
     pub friction_n: f64,
     /// The burner's march: wall friction, wall heat, coolant and profile.
     pub burner: Marched,
+}
+
+/// The branches of the duct's flow: the air's (stations 1–3) and the mixed and burned flow's
+/// (stations 4–5). One branch for both is the usual duct ([`From<Branch>`]); subsonic air with
+/// a supersonic mixed flow is Fabri's supersonic regime of the ejector, where the air is choked
+/// beside the plume and the back pressure does not reach upstream (Fabri & Siestrunck 1958;
+/// Addy 1981).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Branches {
+    /// The air's branch, stations 1 to 3.
+    pub air: Branch,
+    /// The mixed and burned flow's branch, stations 4 and 5.
+    pub mixed: Branch,
+}
+
+impl From<Branch> for Branches {
+    fn from(b: Branch) -> Self {
+        Self { air: b, mixed: b }
+    }
 }
 
 /// Skin-friction coefficient of a wall of length `length_m` under `f`.
@@ -98,15 +124,17 @@ fn friction(p: &ArccParams, f: &Flow, length_m: f64) -> f64 {
 }
 
 /// The duct for `air_kg_s` of air at total pressure `air_p0_pa` (ahead of the struts), with
-/// the air, the mixture and the burned gas on `branch`, the duct fuel scaled by `fuel_scale`.
+/// the air on `branches.air`, the mixture and the burned gas on `branches.mixed`, the duct
+/// fuel scaled by `fuel_scale`.
 pub fn solve(
     d: &DuctInputs,
     air_kg_s: f64,
     air_p0_pa: f64,
-    branch: Branch,
+    branches: impl Into<Branches>,
     fuel_scale: f64,
     warm: &mut ExitWarm,
 ) -> Result<DuctSolution, ArccError> {
+    let Branches { air: branch, mixed } = branches.into();
     let p = d.params;
     let area = p.duct_area_m2();
     let passage = p.strut_passage_area_m2();
@@ -156,7 +184,7 @@ pub fn solve(
     }
     if at_sonic.is_nan() || at_sonic >= 0.0 {
         return Err(ArccError::Choked {
-            station: "ejector (Fabri limit)",
+            station: FABRI,
             sonic_area_m2: sonic.area_m2(),
             area_m2: area - prim.isentropic_to(sonic.p_pa).map_or(0.0, |f| f.area_m2()),
         });
@@ -218,7 +246,7 @@ pub fn solve(
         &air_3.gas,
         air_3.mass_flow_kg_s,
     );
-    let mixed_4 = frozen_exit(&gas4, mdot4, i4, h4, area, branch, air_3.t_k)?.flow;
+    let mixed_4 = frozen_exit(&gas4, mdot4, i4, h4, area, mixed, air_3.t_k)?.flow;
     // Burning 4 → 5.
     // Hydrogen in the exhaust beyond the rockets' own oxygen (stoichiometric O/F 7.937).
     let of = d.primary.mixture_ratio;
@@ -232,7 +260,7 @@ pub fn solve(
     let gas_head = Gas::blend(&gas4, mdot4, &d.hydrogen, duct_fuel);
     let head = if duct_fuel > 0.0 {
         let i = mixed_4.impulse_n(area);
-        frozen_exit(&gas_head, head_kg_s, i, h_head, area, branch, mixed_4.t_k)?.flow
+        frozen_exit(&gas_head, head_kg_s, i, h_head, area, mixed, mixed_4.t_k)?.flow
     } else {
         mixed_4
     };
@@ -256,7 +284,7 @@ pub fn solve(
     let h5 = (head_kg_s * h_head + coolant * h_h2) / mdot5;
     let i5 = head.impulse_n(area) - marched.friction_n;
     let unburnt = Gas::blend(&gas_head, head_kg_s, &d.hydrogen, coolant);
-    let (burned, _) = equilibrium_exit(&unburnt, mdot5, i5, h5, area, branch, warm)?;
+    let (burned, _) = equilibrium_exit(&unburnt, mdot5, i5, h5, area, mixed, warm)?;
     Ok(DuctSolution {
         air_1,
         air_2,
@@ -265,6 +293,7 @@ pub fn solve(
         mixed_4,
         burned_5: burned.flow,
         margin: burned.margin,
+        mixed_branch: mixed,
         duct_fuel_kg_s: duct_fuel,
         coolant_kg_s: coolant,
         strut_drag_n: strut_drag,

@@ -268,7 +268,9 @@ impl ArccEngine {
         warm.phase = Some(c.phase);
         warm.unknown = Some(c.unknown);
         warm.slope = c.slope;
-        let choked = c.duct.margin < 1e-6 || c.duct.burned_5.mach() >= 1.0;
+        let choked = c.duct.margin < 1e-6
+            || c.duct.mixed_branch == gas::Branch::Supersonic
+            || c.duct.burned_5.mach() >= 1.0;
         let nz = nozzle::expand(p, &c.duct.burned_5, choked, p_inf)?;
         let s1 = &c.duct.air_1;
         let a1 = p.duct_area_m2();
