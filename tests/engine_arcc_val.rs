@@ -184,8 +184,11 @@ fn prop_envelope_gives_finite_outputs_or_a_named_error() {
 /// wall heat and transpiration coolant from its march along x. Tolerances: mass 1e-12 relative
 /// (sums of the same doubles); momentum 1e-9, the mixer's and burner's root-finds on V (1e-12
 /// and 1e-13 of their brackets) and the temperature Newton (1e-12) over two segments; energy
-/// and elements 1e-9, the equilibrium solver's convergence on the burner exit's enthalpy and
-/// element budget (thermo's Newton stops at 1e-10 relative, docs/thermo.md).
+/// 1e-9, the equilibrium solver's convergence on the burner exit's enthalpy (thermo's Newton
+/// stops at 1e-11, docs/thermo.md); elements 1e-12, as the issue asks from the inlet to e
+/// (measured 2e-14 at worst: the Newton's last step makes the element balance round-off;
+/// the air keeps its composition from 1 to 3 and the nozzle is frozen from 5 to e, so 3 → 5
+/// is the whole of it).
 #[test]
 fn prop_duct_conserves_mass_momentum_energy_and_elements() {
     use arcc::engine::arcc::{duct, gas, primary};
@@ -298,7 +301,7 @@ fn prop_duct_conserves_mass_momentum_energy_and_elements() {
                 + bh[k] * injected;
             let outflow = b5[k] * s.burned_5.mass_flow_kg_s;
             assert!(
-                (outflow - inflow).abs() <= 1e-9 * inflow.max(1e-3),
+                (outflow - inflow).abs() <= 1e-12 * inflow.max(1e-3),
                 "M {mach}: element {k}: {outflow} vs {inflow}"
             );
         }
@@ -325,11 +328,31 @@ fn ideal_ramjet_isp_s(mach: f64, p_pa: f64, t_k: f64) -> f64 {
     ((1.0 + f) * ve - v0) / (f * arcc::constants::G0_M_S2)
 }
 
+/// The energy bound of a fuel Isp (s) at M∞ and T∞, where the ideal ramjet's cannot be
+/// computed (above M 10 its stagnation temperature leaves the species data, 6000 K): every
+/// joule the air brings above 0 K (V0²/2 + cp T∞, cp 1004.5 J/(kg K), calorically perfect) and
+/// all the fuel's heat of reaction (its lower heating value) turned into the jet's kinetic
+/// energy, plus the products' sensible enthalpy from 0 to 298.15 K (at most 0.6 MJ/kg, H2O's
+/// 9.9 kJ/mol over 18 g/mol: more than any species of the products). No cycle exceeds it.
+fn energy_bound_isp_s(mach: f64, t_k: f64) -> f64 {
+    let v0 = mach * (1.4 * 287.05 * t_k).sqrt();
+    let f = 0.029_16;
+    let ke = 0.5 * v0 * v0
+        + 1004.5 * t_k
+        + f * arcc::engine::arcc::H2_LOWER_HEATING_VALUE_J_KG
+        + (1.0 + f) * 0.6e6;
+    let ve = (2.0 * ke / (1.0 + f)).sqrt();
+    ((1.0 + f) * ve - v0) / (f * arcc::constants::G0_M_S2)
+}
+
 /// Along q = 50 kPa the ARCC's Isp on all propellant lies between the same rockets' alone
 /// (its lower bound, where the air adds thrust) and the ideal H2/air ramjet's fuel Isp (its
-/// upper bound) from M 1.5 to 10 (above M 10 the stagnation temperature leaves the species
-/// data, 5000 K for N2, and the bound cannot be computed). Below M 1.2 it falls under the
-/// rockets' by up to 5 % (examples/engine_map/README.md): printed here, not asserted.
+/// upper bound) from M 1.5 to 10, and below the energy bound from M 10 to 12 (where the
+/// ramjet's stagnation state leaves the species data). Below M 1.5 it falls under the
+/// rockets' by up to 4 % (examples/engine_map/README.md): below M 1.2 the ram drag of the
+/// captured air outweighs what it adds (augmentation 0.978 at worst), and up to M 1.5 the
+/// coolant's and the duct fuel's hydrogen, counted in the propellant, outweigh the
+/// augmentation of 1.03-1.06. Printed here, not asserted.
 #[test]
 fn val_isp_between_the_rockets_and_the_ideal_ramjet() {
     let engine = ArccEngine::new(ArccParams::DEFAULT).unwrap();
@@ -351,15 +374,19 @@ fn val_isp_between_the_rockets_and_the_ideal_ramjet() {
             let bound = if mach > 0.0 && mach <= 10.0 {
                 ideal_ramjet_isp_s(mach, atm.pressure_pa, atm.temperature_k)
             } else {
-                f64::NAN
+                energy_bound_isp_s(mach, atm.temperature_k)
             };
             eprintln!(
-                "M {mach:4.1} {:?}: Isp {:.1} s, rockets alone {isp_rockets:.1} s, ideal ramjet {bound:.0} s",
+                "M {mach:4.1} {:?}: Isp {:.1} s, rockets alone {isp_rockets:.1} s, bound {bound:.0} s (ideal ramjet to M 10, energy above)",
                 o.operating_phase, o.specific_impulse_s
             );
         }
-        if (1.5..=10.0).contains(&mach) {
-            let bound = ideal_ramjet_isp_s(mach, atm.pressure_pa, atm.temperature_k);
+        if (1.5..=12.0).contains(&mach) {
+            let bound = if mach <= 10.0 {
+                ideal_ramjet_isp_s(mach, atm.pressure_pa, atm.temperature_k)
+            } else {
+                energy_bound_isp_s(mach, atm.temperature_k)
+            };
             assert!(
                 o.specific_impulse_s > isp_rockets && o.specific_impulse_s < bound,
                 "M {mach}: Isp {} not within ({isp_rockets}, {bound})",

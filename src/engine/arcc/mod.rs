@@ -35,7 +35,7 @@ mod warm_start;
 
 pub use error::ArccError;
 pub use inputs::DESIGN_MIXTURE_RATIO;
-pub use outputs::{ArccOutputs, BurnerReport, Station};
+pub use outputs::{ArccOutputs, BurnerReport, Station, H2_LOWER_HEATING_VALUE_J_KG};
 pub use params::ArccParams;
 
 use crate::constants::G0_M_S2;
