@@ -20,7 +20,7 @@ fn benches(c: &mut Criterion) {
     let engine = ArccEngine::new(ArccParams::DEFAULT).unwrap();
     for (name, mach) in [
         ("ejector_m0", 0.0),
-        ("ejector_m2", 2.0),
+        ("ram_m2", 2.0),
         ("ram_m4", 4.0),
         ("scram_m8", 8.0),
         ("rocket_vacuum", 25.0),

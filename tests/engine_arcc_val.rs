@@ -142,6 +142,9 @@ fn prop_envelope_gives_finite_outputs_or_a_named_error() {
                     }
                 }
                 counts[o.operating_phase as usize] += 1;
+                if o.operating_phase == OperatingPhase::Ram {
+                    eprintln!("RAMSTATE {:?} {:?} {x:?}", o.constraint, o.thrust_axial_n);
+                }
                 // A subsonic exit leaves the duct at p∞; a jet still above p∞ at the duct's
                 // end must expand on the ramp. The two exceptions are the dual-mode states the
                 // 1-D model does not resolve (a shock inside the burner): the ram's normal-shock
@@ -205,10 +208,13 @@ fn prop_duct_conserves_mass_momentum_energy_and_elements() {
     let mut h2 = [0.0; arcc::thermo::data::N_SPECIES];
     h2[arcc::thermo::species::species_index("H2").unwrap()] = 1.0 / 2.015_88e-3;
     let hydrogen = gas::Gas::new(h2);
-    // (Mach, altitude, branch, air flow, p0 of the air as a share of the available)
+    // (Mach, altitude, branch, air flow (0: the started capture), p0 of the air as a share of
+    // the available): the ejector at sea-level static, the ram with its inlet unstarted (the
+    // pitot recovery, 1000 kg/s of the 2700 the started inlet would capture, below the
+    // burner's choke) and scram.
     let cases = [
         (0.0, 0.0, gas::Branch::Subsonic, 800.0, 1.0),
-        (3.0, 17_700.0, gas::Branch::Subsonic, 0.0, 0.95),
+        (3.0, 17_700.0, gas::Branch::Subsonic, 1000.0, 1.0),
         (8.0, 30_500.0, gas::Branch::Supersonic, 0.0, 1.0),
     ];
     for (mach, h, branch, air_kg_s, p0_share) in cases {
@@ -220,7 +226,7 @@ fn prop_duct_conserves_mass_momentum_energy_and_elements() {
             alpha_rad: 0.0,
         };
         let inl = inlet::inlet(&p, &fs, inlet::air()).unwrap();
-        let (air_at_1, air, p0) = match inl.started {
+        let (air_at_1, air, p0) = match inl.started.filter(|_| air_kg_s == 0.0) {
             Some(s) => (s.flow, s.flow.mass_flow_kg_s, s.p0_pa * p0_share),
             None => (inl.free, air_kg_s, inl.p0_unstarted_pa),
         };
@@ -371,7 +377,9 @@ fn val_isp_between_the_rockets_and_the_ideal_ramjet() {
         let rocket_flow = o.lox_flow_kg_s * (1.0 + 1.0 / 6.0);
         let isp_rockets = rockets / (rocket_flow * arcc::constants::G0_M_S2);
         if i % 10 == 0 {
-            let bound = if mach > 0.0 && mach <= 10.0 {
+            let bound = if mach == 0.0 {
+                f64::NAN // no fuel Isp bound without flight speed
+            } else if mach <= 10.0 {
                 ideal_ramjet_isp_s(mach, atm.pressure_pa, atm.temperature_k)
             } else {
                 energy_bound_isp_s(mach, atm.temperature_k)
@@ -396,23 +404,41 @@ fn val_isp_between_the_rockets_and_the_ideal_ramjet() {
     }
 }
 
-/// The ram phase closes on the burner's thermal choke, where the exit's two roots move as the
-/// square root of the choking margin. Evaluated again and again from its own warm state (as
-/// the FMU does during initialization and along a step), the engine must give the same thrust:
-/// 1e-10 relative, the closure's tolerance. Before the exit snapped to the sonic point, the
-/// third evaluation here moved the thrust by 1.3e-6.
+/// The ejector and the ram (its inlet unstarted) close on the burner's exit choke, where the
+/// exit's two roots move as the square root of the choking margin. Evaluated again and again
+/// from its own warm state (as the FMU does during initialization and along a step), the
+/// engine must give the same thrust: 1e-9 relative, the closure's tolerance (1e-10 of its
+/// air-flow bracket) as the choke magnifies it (measured: 5e-10 at worst). Before the exit
+/// snapped to the sonic point, the third evaluation at M 3 moved the thrust by 1.3e-6.
 #[test]
 fn regress_warm_evaluations_agree_at_the_thermal_choke() {
-    let atm = arcc::atmosphere::ussa1976(17_700.0).unwrap();
     let engine = ArccEngine::new(ArccParams::DEFAULT).unwrap();
-    let x = inputs(3.0, atm.pressure_pa, atm.temperature_k);
-    let mut warm = Warm::default();
-    let first = engine.evaluate(&x, &mut warm).unwrap();
-    assert_eq!(first.operating_phase, OperatingPhase::Ram);
-    for k in 1..8 {
-        let again = engine.evaluate(&x, &mut warm).unwrap();
-        let rel = (again.thrust_axial_n / first.thrust_axial_n - 1.0).abs();
-        assert!(rel < 1e-10, "evaluation {k}: thrust moved by {rel:e}");
+    let at = |h: f64| arcc::atmosphere::ussa1976(h).unwrap();
+    let (sl, a) = (at(0.0), at(17_700.0));
+    for (x, phase) in [
+        (
+            inputs(0.5, sl.pressure_pa, sl.temperature_k),
+            OperatingPhase::Ejector,
+        ),
+        (
+            inputs(3.0, a.pressure_pa, a.temperature_k),
+            OperatingPhase::Ram,
+        ),
+    ] {
+        let mut warm = Warm::default();
+        let first = engine.evaluate(&x, &mut warm).unwrap();
+        assert_eq!(
+            (first.operating_phase, first.constraint),
+            (phase, EjectorConstraint::ExitChoked)
+        );
+        for k in 1..8 {
+            let again = engine.evaluate(&x, &mut warm).unwrap();
+            let rel = (again.thrust_axial_n / first.thrust_axial_n - 1.0).abs();
+            assert!(
+                rel < 1e-9,
+                "{phase:?}, evaluation {k}: thrust moved by {rel:e}"
+            );
+        }
     }
 }
 
@@ -443,5 +469,71 @@ fn regress_q_25_kpa_has_no_thrust_drops_from_jump_roots() {
             );
         }
         prev = Some((mach, o.thrust_axial_n));
+    }
+}
+
+/// The ram's isolator, the duct's constant area ahead of the struts: a shock train that
+/// leaves the started capture subsonic across the whole area ends in its normal-shock state
+/// (`StartedInlet::normal_shock`), with the capture's ṁ, I = pA + ṁV and H to 1e-9 (the
+/// control volume's root on V, 1e-12 of its bracket, and its temperature Newton), and its
+/// total pressure within 2 % of the calorically perfect closed form (NACA 1135 eq. 99, γ 1.4)
+/// at M 2–3.5: the air behind the shock is at 400-800 K, where its γ is 1.37-1.40. The
+/// duct at that total pressure recovers the same state at station 1 (1e-9). Until 2026-12-15
+/// the ram's unknown was the air's total pressure up to the ramp shock's: at M 2.8-4.5 on
+/// q = 50 kPa a subsonic state whose stream thrust exceeded the captured flow's by 0.1-2.1 MN,
+/// with no wall to push it.
+#[test]
+fn val_ram_isolator_is_the_normal_shock() {
+    use arcc::engine::arcc::gas::{at_area, Branch};
+    let p = ArccParams::DEFAULT;
+    let a1 = p.duct_area_m2();
+    for (mach, alpha_deg) in [(2.0, 0.0), (3.0, 0.0), (3.5, 5.0)] {
+        let h = arcc::atmosphere::altitude_for_dynamic_pressure(mach, 50_000.0).unwrap();
+        let atm = arcc::atmosphere::ussa1976(h).unwrap();
+        let fs = inlet::FreeStream {
+            mach,
+            p_pa: atm.pressure_pa,
+            t_k: atm.temperature_k,
+            alpha_rad: f64::to_radians(alpha_deg),
+        };
+        let inl = inlet::inlet(&p, &fs, inlet::air()).unwrap();
+        let s = inl.started.unwrap();
+        let ns = s.normal_shock(a1).unwrap();
+        let rel = |a: f64, b: f64| (a / b - 1.0).abs();
+        assert!(
+            ns.mach() < 1.0,
+            "M {mach}: M behind the shock {}",
+            ns.mach()
+        );
+        assert!(rel(ns.mass_flow_kg_s, s.flow.mass_flow_kg_s) < 1e-12);
+        assert!(
+            rel(ns.impulse_n(a1), s.flow.impulse_n(a1)) < 1e-9,
+            "M {mach}: I"
+        );
+        assert!(
+            rel(ns.total_enthalpy_j_kg(), s.flow.total_enthalpy_j_kg()) < 1e-9,
+            "M {mach}: H"
+        );
+        let p0_ns = ns.stagnation().unwrap().1;
+        let closed_form = arcc::gasdynamics::normal_shock(s.flow.mach(), 1.4).unwrap();
+        assert!(
+            rel(p0_ns / s.p0_pa, closed_form.p02_p01) < 2e-2,
+            "M {mach}: p02/p01 {} against {}",
+            p0_ns / s.p0_pa,
+            closed_form.p02_p01
+        );
+        let back = at_area(
+            s.flow.gas,
+            inl.t0_k,
+            p0_ns,
+            s.flow.mass_flow_kg_s,
+            a1,
+            Branch::Subsonic,
+        )
+        .unwrap();
+        assert!(
+            rel(back.impulse_n(a1), s.flow.impulse_n(a1)) < 1e-9,
+            "M {mach}: station 1"
+        );
     }
 }

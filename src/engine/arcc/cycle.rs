@@ -4,7 +4,7 @@
 //! | phase | unknown | condition |
 //! |---|---|---|
 //! | scram | none (air = the started capture, supersonic 1 → 5) | the burner does not choke; if it would, the duct fuel is cut back until it does not (dual-mode limit) |
-//! | ram | the air's total pressure behind the isolator's shock train, between the normal-shock and the ramp-shock value (air = the started capture) | thermal choking at the burner exit, M5 = 1; where even the normal shock leaves the burner unchoked, the normal shock (a fallback behind scram) |
+//! | ram | the duct-fuel scale behind the normal shock of the started capture (the constant-area isolator's only subsonic state) | thermal choking at the burner exit, M5 = 1; where even the full duct fuel leaves the burner unchoked, the normal shock (a fallback behind scram); where it chokes with none, the inlet unstarts (the ejector's closure) |
 //! | ejector | the entrained air flow, up to the Fabri limit, the struts' choking and the capture | the burned flow leaves the duct: p5 = p∞ with M5 < 1, or M5 = 1 |
 //! | rocket | none | no air: q∞ below `airbreathing_q_min_pa`, or no other phase closes |
 //!
@@ -108,50 +108,63 @@ pub fn scram(
         Err(e) if is_choke(&e) => return Ok(None),
         Err(e) => return Err(e),
     };
-    // The burner's choking margin is continuous in the fuel scale (negative beyond the limit,
-    // and the march's −(1 − x*/L) when it chokes inside), so Brent converges on it in about
-    // ten solutions where bisection to the same 1e-9 took thirty.
-    let mut residual = |scale: f64| match run(scale, warm) {
-        Ok(duct) => duct.margin,
-        Err(ArccError::ThermalChoke { margin }) => margin,
-        Err(e) if is_choke(&e) => -1.0,
-        Err(_) => f64::NAN,
-    };
-    let root = match crate::numerics::brent(&mut residual, 0.0, 1.0, 1e-9, MAX_ITER) {
-        Ok(r) => r.x,
-        Err(_) => {
-            return Ok(Some(Closed {
-                phase: OperatingPhase::Scram,
-                duct: zero,
-                constraint: EjectorConstraint::FuelLimited,
-                unknown: 0.0,
-                slope: None,
-            }))
-        }
-    };
-    // The unchoked side of the root.
-    let (mut scale, mut best) = (0.0, zero);
-    for k in 0..40 {
-        let trial = (root * (1.0 - 1e-9 * f64::from(k * k))).max(0.0);
-        match run(trial, warm) {
-            Ok(dm) => {
-                (scale, best) = (trial, dm);
-                break;
-            }
-            Err(e) if is_choke(&e) => {}
-            Err(e) => return Err(e),
-        }
-    }
+    let (scale, duct) = most_fuel_unchoked(|x| run(x, warm), zero)?;
     Ok(Some(Closed {
         phase: OperatingPhase::Scram,
-        duct: best,
+        duct,
         constraint: EjectorConstraint::FuelLimited,
         unknown: scale,
         slope: None,
     }))
 }
 
-/// Ram: the started capture, subsonic burning, thermally choked at station 5.
+/// The largest duct-fuel scale in [0, 1] at which `run` does not choke the burner, and its
+/// solution, given the solution `zero` at scale 0 and a choke at scale 1. The burner's
+/// choking margin is continuous in the fuel scale (negative beyond the limit, and the march's
+/// −(1 − x*/L) when it chokes inside), so Brent converges on it in about ten solutions where
+/// bisection to the same 1e-9 took thirty.
+fn most_fuel_unchoked(
+    mut run: impl FnMut(f64) -> Result<DuctSolution, ArccError>,
+    zero: DuctSolution,
+) -> Result<(f64, DuctSolution), ArccError> {
+    let mut residual = |scale: f64| match run(scale) {
+        Ok(duct) => duct.margin,
+        Err(ArccError::ThermalChoke { margin }) => margin,
+        Err(e) if is_choke(&e) => -1.0,
+        Err(_) => f64::NAN,
+    };
+    let Ok(root) = crate::numerics::brent(&mut residual, 0.0, 1.0, 1e-9, MAX_ITER) else {
+        return Ok((0.0, zero));
+    };
+    // The unchoked side of the root.
+    for k in 0..40 {
+        let trial = (root.x * (1.0 - 1e-9 * f64::from(k * k))).max(0.0);
+        match run(trial) {
+            Ok(dm) => return Ok((trial, dm)),
+            Err(e) if is_choke(&e) => {}
+            Err(e) => return Err(e),
+        }
+    }
+    Ok((0.0, zero))
+}
+
+/// Ram: the started capture behind a normal shock, subsonic burning, thermally choked at
+/// station 5 with the duct fuel cut back to what the burner passes.
+///
+/// The isolator is the duct's constant area ahead of the struts. A shock train there that
+/// leaves the air subsonic across the whole area conserves mass, momentum and energy, so it
+/// ends in the normal-shock state of the started capture whatever its length (Heiser & Pratt
+/// 1994, §6.2: a weaker pressure rise leaves a supersonic core, the dual mode, which this 1-D
+/// duct does not model). The unknown is therefore the duct fuel: the burner chokes exactly at
+/// station 5 (`ThermalChoke`). Where it chokes with no duct fuel at all (the rockets' excess
+/// hydrogen is more than it passes), the shock is expelled and the inlet unstarts: ram does not
+/// close and the ejector's closure (pitot recovery, spillage) takes over. Where even the full
+/// duct fuel leaves it unchoked, the normal-shock ramjet with a subsonic exit is the fallback
+/// behind scram (`NormalShock`).
+///
+/// Until 2026-12-15 the unknown was the air's total pressure between the normal-shock and the
+/// ramp-shock value: up to twice the normal shock's, a subsonic state whose stream thrust
+/// exceeded the incoming flow's by up to 2 MN with no wall to push it.
 pub fn ram(
     d: &DuctInputs,
     inlet: &InletState,
@@ -162,105 +175,71 @@ pub fn ram(
         return Ok(None);
     };
     let air = s.flow.mass_flow_kg_s;
-    let m1 = s.flow.mach();
-    let p0_ns = if m1 > 1.0 {
-        let ns = crate::gasdynamics::normal_shock(m1, crate::constants::GAMMA_AIR)?;
-        s.p0_pa * ns.p02_p01
+    // The normal shock of the started capture (the duct recovers its total pressure at
+    // station 1 to the root tolerance of its area solve).
+    let p0_ns = if s.flow.mach() > 1.0 {
+        s.normal_shock(d.params.duct_area_m2())?.stagnation()?.1
     } else {
         s.p0_pa
     };
+    let run = |scale: f64, warm: &mut ExitWarm| solve(d, air, p0_ns, Branch::Subsonic, scale, warm);
+    let closed = |duct, constraint, unknown, slope| {
+        Some(Closed {
+            phase: OperatingPhase::Ram,
+            duct,
+            constraint,
+            unknown,
+            slope,
+        })
+    };
     let mut tried = Tried::default();
-    let mut residual = |p0: f64| {
-        let duct = solve(d, air, p0, Branch::Subsonic, 1.0, warm);
+    let mut residual = |scale: f64| {
+        let duct = run(scale, warm);
         let r = match &duct {
             Ok(duct) => duct.margin,
             Err(ArccError::ThermalChoke { margin }) => *margin,
             Err(e) if is_choke(e) => -1.0,
             Err(_) => f64::NAN,
         };
-        tried.record(p0, r, duct.ok())
+        tried.record(scale, r, duct.ok())
     };
-    let tol = REL_TOL * s.p0_pa;
-    let x = match near_root(&mut residual, hint, p0_ns, s.p0_pa, tol) {
+    let tol = 1e-9;
+    let x = match near_root(&mut residual, hint, 0.0, 1.0, tol) {
         Some(x) => x,
-        None => match bracket_ram(&mut residual, p0_ns, s.p0_pa, tol)? {
-            RamBracket::Root(x) => x,
-            RamBracket::Unstarted => return Ok(None),
-            RamBracket::NormalShock => {
-                let duct = solve(d, air, p0_ns, Branch::Subsonic, 1.0, warm)?;
-                return Ok(Some(Closed {
-                    phase: OperatingPhase::Ram,
-                    duct,
-                    constraint: EjectorConstraint::NormalShock,
-                    unknown: p0_ns,
-                    slope: None,
-                }));
+        None => {
+            let r_full = residual(1.0);
+            if r_full.is_nan() {
+                return Ok(None);
             }
-        },
+            if r_full >= 0.0 {
+                // Even the full duct fuel leaves the burner unchoked behind the normal shock.
+                let duct = tried.solution_at(1.0).map_or_else(|| run(1.0, warm), Ok)?;
+                return Ok(closed(duct, EjectorConstraint::NormalShock, 1.0, None));
+            }
+            let r_none = residual(0.0);
+            if r_none.is_nan() || r_none < 0.0 {
+                return Ok(None); // the inlet unstarts
+            }
+            crate::numerics::brent(&mut residual, 0.0, 1.0, tol, MAX_ITER)?.x
+        }
     };
     // The root may sit on the choked side by a rounding: step to the nearest unchoked point.
     let slope = tried.slope_at(x, 10.0 * tol);
-    let mut p0 = x;
-    let mut duct = tried
-        .solution_at(x)
-        .map_or_else(|| solve(d, air, p0, Branch::Subsonic, 1.0, warm), Ok);
+    let mut scale = x;
+    let mut duct = tried.solution_at(x).map_or_else(|| run(x, warm), Ok);
     for k in 1..=40 {
         if duct.is_ok() {
             break;
         }
-        p0 = (x * (1.0 + 1e-9 * f64::from(k * k))).min(s.p0_pa);
-        duct = solve(d, air, p0, Branch::Subsonic, 1.0, warm);
+        scale = (x - 1e-9 * f64::from(k * k)).max(0.0);
+        duct = run(scale, warm);
     }
     let duct = duct?;
     if duct.margin > JUMP_MARGIN {
-        // The root is a jump of the residual, not the thermal choke: just below this total
-        // pressure the air chokes beside the plume (the Fabri limit) while the burner is
-        // still unchoked. No shock train chokes the burner here: ram does not close.
+        // The root is a jump of the residual to a choked air passage, not the thermal choke.
         return Ok(None);
     }
-    Ok(Some(Closed {
-        phase: OperatingPhase::Ram,
-        duct,
-        constraint: EjectorConstraint::ThermalChoke,
-        unknown: p0,
-        slope,
-    }))
-}
-
-/// What the full bracket of the ram closure holds.
-enum RamBracket {
-    /// The thermally choked solution's total pressure.
-    Root(f64),
-    /// Even the ramp shock's recovery chokes the burner.
-    Unstarted,
-    /// Even a normal shock leaves the burner unchoked.
-    NormalShock,
-}
-
-/// The ram closure over its whole bracket, from the normal-shock to the ramp-shock recovery.
-fn bracket_ram(
-    residual: &mut impl FnMut(f64) -> f64,
-    p0_ns: f64,
-    p0_ramp: f64,
-    tol: f64,
-) -> Result<RamBracket, ArccError> {
-    // The ramp-shock end first: where even it chokes the burner (the usual answer while the
-    // ejector runs in supersonic flight), the other end is not needed.
-    let r_hi = residual(p0_ramp);
-    if !r_hi.is_finite() || r_hi < 0.0 {
-        return Ok(RamBracket::Unstarted);
-    }
-    let r_lo = residual(p0_ns);
-    if !r_lo.is_finite() {
-        return Ok(RamBracket::Unstarted);
-    }
-    if r_lo > 0.0 {
-        // A ramjet with a normal shock in the isolator and a subsonic exit (the evaluation
-        // prefers scram where scram closes).
-        return Ok(RamBracket::NormalShock);
-    }
-    let root = crate::numerics::brent(residual, p0_ns, p0_ramp, tol, MAX_ITER)?;
-    Ok(RamBracket::Root(root.x))
+    Ok(closed(duct, EjectorConstraint::ThermalChoke, scale, slope))
 }
 
 /// Ejector: the entrained air flow that lets the burned flow leave the duct.
@@ -359,8 +338,16 @@ pub fn ejector(
             air: Branch::Subsonic,
             mixed: Branch::Supersonic,
         };
-        if let Ok(sup) = solve(d, air, p0, fabri, 1.0, warm) {
-            duct = sup;
+        let mut run = |scale: f64| solve(d, air, p0, fabri, scale, warm);
+        match run(1.0) {
+            Ok(sup) => duct = sup,
+            Err(e) if is_choke(&e) => {
+                // The duct fuel cut back to what the supersonic burner passes, as in scram.
+                if let Ok(zero) = run(0.0) {
+                    duct = most_fuel_unchoked(run, zero)?.1;
+                }
+            }
+            Err(_) => {}
         }
         if strut {
             EjectorConstraint::StrutChoke

@@ -62,6 +62,26 @@ pub struct StartedInlet {
     pub capture_eq_2_3_4_kg_s: f64,
 }
 
+impl StartedInlet {
+    /// The captured air behind a normal shock in the duct's constant area `area_m2` (the
+    /// isolator): the subsonic state with the same ṁ, I = pA + ṁV and H, in the frozen,
+    /// thermally perfect air (`control_volume::frozen_exit`). A shock train that leaves the
+    /// air subsonic across the whole area ends in this state, whatever its length.
+    pub fn normal_shock(&self, area_m2: f64) -> Result<Flow, ArccError> {
+        let f = &self.flow;
+        let shocked = super::control_volume::frozen_exit(
+            &f.gas,
+            f.mass_flow_kg_s,
+            f.impulse_n(area_m2),
+            f.total_enthalpy_j_kg(),
+            area_m2,
+            super::gas::Branch::Subsonic,
+            f.t_k,
+        )?;
+        Ok(shocked.flow)
+    }
+}
+
 /// Dry air as a frozen gas.
 pub fn air() -> Gas {
     let per_kg = crate::thermo::dry_air()

@@ -48,19 +48,21 @@ use serde::{Deserialize, Serialize};
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum EjectorConstraint {
-    /// Ejector: the static pressures of plume and air match and the burned flow leaves at p∞.
+    /// Ejector, or ram with its inlet unstarted: the burned flow leaves at p∞ with M5 < 1.
     PressureMatch,
-    /// Ejector: the burned flow leaves the duct at M5 = 1.
+    /// Ejector, or ram with its inlet unstarted: the burned flow leaves the duct at M5 = 1.
     ExitChoked,
-    /// Ejector: the air reaches M = 1 in the aerodynamic throat the plume forms.
+    /// Ejector, or ram with its inlet unstarted: the air reaches M = 1 in the aerodynamic
+    /// throat the plume forms (Fabri's supersonic regime downstream).
     FabriLimit,
-    /// Ejector: the air passage beside the struts is choked.
+    /// Ejector, or ram with its inlet unstarted: the air passage beside the struts is choked.
     StrutChoke,
     /// The inlet's capture (started: eq. 2.3.4; unstarted: the lip's stream tube).
     Capture,
-    /// Ram: thermal choking at the burner exit sets the shock train.
+    /// Ram, inlet started: behind the isolator's normal shock the burner chokes exactly at
+    /// station 5, with the duct fuel cut back to what it passes.
     ThermalChoke,
-    /// Ram: a normal shock in the isolator, and still the burner does not choke.
+    /// Ram, inlet started: a normal shock in the isolator, and still the burner does not choke.
     NormalShock,
     /// Scram: the duct fuel is cut back to the most that does not choke the burner.
     FuelLimited,
@@ -104,7 +106,8 @@ pub struct ArccEngine {
 /// What the previous call leaves for the next (serialized with the FMU for rollback).
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Warm {
-    /// The phase of the previous call (the hysteresis).
+    /// The closure that closed in the previous call (the hysteresis; the ejector's closure
+    /// also where the evaluation reports the unstarted ram).
     pub phase: Option<OperatingPhase>,
     /// The closure's unknown in that phase (see [`cycle::Closed::unknown`]): the next call
     /// in the same phase searches near it first.
@@ -330,7 +333,7 @@ impl ArccEngine {
             air_flow_kg_s: air,
             specific_impulse_s: thrust / (propellant * G0_M_S2),
             thrust_augmentation: thrust / rockets_alone,
-            operating_phase: c.phase,
+            operating_phase: reported_phase(c.phase, &inl),
             constraint: c.constraint,
             chamber_pressure_pa: pc,
             nozzle_exit_pressure_ratio: (nz.exit.p_pa / p_inf).min(1e6),
@@ -352,6 +355,20 @@ impl ArccEngine {
             capture_eq_2_3_4_kg_s: inl.started.map_or(0.0, |s| s.capture_eq_2_3_4_kg_s),
             stations,
         })
+    }
+}
+
+/// The phase an evaluation reports for the closure that closed: the ejector's closure in
+/// supersonic flight where the inlet could run started (the ramp shock is attached) is the
+/// ram with its inlet unstarted (ENGINE-DESIGN.md §3, phase 1'): subsonic burning behind a
+/// normal shock ahead of the inlet, the air flow below the capture (spillage), the burner
+/// choked at station 5 or the exit at p∞. The closure itself (and the warm start keyed by
+/// it) stays the ejector's.
+fn reported_phase(closure: OperatingPhase, inlet: &inlet::InletState) -> OperatingPhase {
+    if closure == OperatingPhase::Ejector && inlet.started.is_some() {
+        OperatingPhase::Ram
+    } else {
+        closure
     }
 }
 
