@@ -5,7 +5,7 @@
 use arcc::engine::arcc::burner::{self, march_with};
 use arcc::engine::arcc::control_volume::frozen_exit;
 use arcc::engine::arcc::gas::{Branch, Flow, Gas};
-use arcc::engine::arcc::{inlet, ArccError, ArccInputs, Warm};
+use arcc::engine::arcc::{inlet, ArccInputs, Warm};
 use arcc::engine::{ArccEngine, ArccParams};
 use arcc::thermo::{equilibrium_hp, ElementBudget};
 
@@ -114,21 +114,30 @@ fn prop_burner_march_balances_energy_with_wall_heat_and_coolant() {
     }
 }
 
-/// Heat beyond what the supersonic head can take (φ 0.8 at M 2.5, 1000 K): the march chokes
-/// inside the burner, well before its exit, and that is `ThermalChoke` with the margin
-/// −s (1 − x*/L), s = `burner::CHOKE_MARGIN_SCALE`, not a NaN or a panic.
+/// Heat beyond what the supersonic head can take (φ 0.8 at M 2.5, 1000 K): the frozen march
+/// reaches M = 1 inside the burner, well before its exit, and reports where (the duct's choke
+/// is then the exit control volume's to decide, in equilibrium), with its wall integrals
+/// extrapolated to the full length: finite and of the sign they have, not a NaN or a panic.
+/// Its profile beyond the choke holds the sonic state.
 #[test]
-fn val_thermal_choking_inside_the_burner_is_a_phase_change() {
+fn val_thermal_choking_inside_the_burner_is_reported() {
     let p = ArccParams::DEFAULT;
     let (h, b, area) = head(0.8, 2.5);
-    match march_with(&p, &h, &b, &hydrogen(), area, true, burner::REL_TOL) {
-        Err(ArccError::ThermalChoke { margin }) => {
-            let x_l = 1.0 + margin / burner::CHOKE_MARGIN_SCALE;
-            eprintln!("chokes at x/L = {x_l:.3} (margin {margin:.4})");
-            assert!(x_l > 0.1 && x_l < 0.9, "x/L {x_l}");
-        }
-        other => panic!("must choke inside the burner: {other:?}"),
-    }
+    let m = march_with(&p, &h, &b, &hydrogen(), area, true, burner::REL_TOL).unwrap();
+    let x = m.choked_at_m.expect("must choke inside the burner");
+    let x_l = x / p.combustor_length_m;
+    eprintln!(
+        "chokes at x/L = {x_l:.3}; friction {:.0} N, coolant {:.3} kg/s",
+        m.friction_n, m.coolant_kg_s
+    );
+    assert!(x_l > 0.1 && x_l < 0.9, "x/L {x_l}");
+    assert!(m.friction_n.is_finite() && m.friction_n > 0.0);
+    assert!(m.coolant_kg_s.is_finite() && m.coolant_kg_s > 0.0);
+    let last = m.profile[m.profile.len() - 1];
+    assert!(
+        (last.mach - 1.0).abs() < 1e-6 && (last.x_m - x).abs() < 1e-9,
+        "{last:?}"
+    );
 }
 
 /// The transpiration coolant sized by the wall heat it absorbs, at sea-level static and at

@@ -171,6 +171,12 @@ fn text(h: f64, x: &ArccInputs, o: &ArccOutputs) -> String {
                 pt.x_m, pt.p_pa, pt.t_k, pt.mach, pt.efficiency
             );
         }
+        if let Some(x) = b.choked_at_m {
+            s += &format!(
+                "the frozen march reaches M = 1 at x = {x:.2} m (its wall integrals extrapolated \
+                 from there); the equilibrium exit above does not choke\n"
+            );
+        }
     }
     s
 }

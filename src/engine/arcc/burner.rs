@@ -27,9 +27,17 @@
 //!   b = F/(c_f0/2) = B Pr^(−2/3), so F solves B²/ln(1+B) = cp(T_aw − T_w)/Δh_c.
 //!   The wall heat returns to the stream with the coolant (regenerative): the duct is adiabatic
 //!   with the coolant counted at its supply enthalpy, Q_wall = ṁ_c Δh_c exactly.
-//! - **Thermal choking** at x < L ([`DuctEnd::Choked`]) is [`ArccError::ThermalChoke`] with the
-//!   margin −[`CHOKE_MARGIN_SCALE`] (1 − x*/L): negative, and zero as the choking point reaches
-//!   the exit.
+//! - **Frozen choking** at x* < L ([`DuctEnd::Choked`]) is reported (`choked_at_m`), not taken
+//!   for the duct's choke: the march stops there and its wall integrals are extrapolated to
+//!   the full length (× L/x*, with x* no less than L/10). Whether the burner chokes is the
+//!   exit control volume's decision, in equilibrium: in a constant-area duct the flow chokes
+//!   when the heat added so far reaches what the entry Mach number allows (Shapiro 1953,
+//!   ch. 8, Rayleigh), so the distribution of the heat along x does not move the choke, only
+//!   its total; a frozen march that chokes before an equilibrium exit that does not has
+//!   released more heat than the equilibrium (its products B were formed at the head, with
+//!   less dissociation than at the exit). Until 2026-12-15 that frozen choke was a
+//!   `ThermalChoke` of its own, and the closures' residuals jumped from the exit's positive
+//!   margin to it: the scram's fuel limit at M 4 took 18-36 duct solutions by bisection.
 
 use super::gas::{Flow, Gas};
 use super::{ArccError, ArccParams};
@@ -51,11 +59,6 @@ pub const PRANDTL: f64 = 0.7;
 /// FMU and the calculator (warm and cold starts) differed by 5e-7 in thrust at sea level, at
 /// 1e-7 by 1e-9 (1e-8 costs 8 % more again for 1e-9 as well).
 pub const REL_TOL: f64 = 1e-7;
-/// The margin of a march that chokes at x* < L is −this × (1 − x*/L): of the size of the exit
-/// control volume's margins (I − I*)/I, a few per cent, so that the closures' Brent iterations
-/// see one scale on either side of the limit. Unscaled, the ram closure took 16 duct solutions
-/// at M 4 instead of 11 (19.9M instructions against 12.8M).
-pub const CHOKE_MARGIN_SCALE: f64 = 0.05;
 /// The profile's stations, as fractions of the burner length.
 pub const PROFILE_FRACTIONS: [f64; 6] = [0.0, 0.1, 0.25, 0.5, 0.75, 1.0];
 
@@ -107,8 +110,12 @@ pub struct Marched {
     pub exit_v_m_s: f64,
     /// Its total enthalpy h(T; n) + V²/2 (J/kg), for the energy balance.
     pub exit_total_enthalpy_j_kg: f64,
-    /// The profile at [`PROFILE_FRACTIONS`] of the length.
+    /// The profile at [`PROFILE_FRACTIONS`] of the length (where the frozen march choked,
+    /// the stations beyond it hold its sonic state).
     pub profile: [ProfilePoint; 6],
+    /// Where the frozen march reached M = 1 before the burner's end (m from the head), if it
+    /// did: its integrals are extrapolated from there, and the exit is the control volume's.
+    pub choked_at_m: Option<f64>,
 }
 
 /// The burner's drivers along x (module doc).
@@ -331,28 +338,34 @@ pub fn march_with(
         next: 0,
         last: None,
     };
-    let end = integrate_duct(start, p.combustor_length_m, &mut model, rel_tol)?;
-    let exit = match end {
-        DuctEnd::Exit(e) => e,
-        DuctEnd::Choked { x_m, .. } => {
-            return Err(ArccError::ThermalChoke {
-                margin: -CHOKE_MARGIN_SCALE * (1.0 - x_m / p.combustor_length_m).max(1e-12),
-            })
-        }
+    let length = p.combustor_length_m;
+    let end = integrate_duct(start, length, &mut model, rel_tol)?;
+    let (exit, choked_at_m) = match end {
+        DuctEnd::Exit(e) => (e, None),
+        DuctEnd::Choked { x_m, state } => (state, Some(x_m)),
     };
     model.record(&exit);
+    if choked_at_m.is_some() {
+        // The stations beyond the frozen choke hold its sonic state.
+        while model.next < PROFILE_FRACTIONS.len() {
+            model.profile[model.next] = point(p, &exit);
+            model.next += 1;
+        }
+    }
+    let extrapolate = choked_at_m.map_or(1.0, |x| length / x.max(0.1 * length));
     let (w, _) = model.weights(&exit);
     let gases = [&model.unburnt, &model.products, &model.h2];
     let h_exit: f64 = (0..3).map(|i| w[i] * cp_h_dcp(gases[i], exit.t_k).1).sum();
     let impulse = |s: &DuctState| s.p_pa * area_m2 + s.mass_flow_kg_s * s.v_m_s;
-    let coolant = (exit.mass_flow_kg_s - start.mass_flow_kg_s).max(0.0);
+    let coolant = extrapolate * (exit.mass_flow_kg_s - start.mass_flow_kg_s).max(0.0);
     Ok(Marched {
-        friction_n: impulse(&start) - impulse(&exit),
+        friction_n: extrapolate * (impulse(&start) - impulse(&exit)),
         coolant_kg_s: coolant,
         wall_heat_w: coolant * (h_wall - h_supply),
         exit: point(p, &exit),
         exit_v_m_s: exit.v_m_s,
         exit_total_enthalpy_j_kg: h_exit + 0.5 * exit.v_m_s * exit.v_m_s,
         profile: model.profile,
+        choked_at_m,
     })
 }

@@ -15,7 +15,7 @@
 //! solution stops existing.
 
 use super::control_volume::ExitWarm;
-use super::duct::{solve, Branches, DuctInputs, DuctSolution, FABRI};
+use super::duct::{fabri_fill, solve, Branches, DuctInputs, DuctSolution, FABRI};
 use super::gas::Branch;
 use super::inlet::InletState;
 pub use super::warm_start::Hint;
@@ -89,6 +89,19 @@ pub fn scram(
             slope: None,
         })
     };
+    // Still at the fuel limit of the previous call: Newton from it, before the ends.
+    if let Some(last) = warm.fuel_limit.filter(|_| was_scram) {
+        if let Some((limit, duct)) = most_fuel_unchoked(|x| run(x, warm), None, Some(last), true)? {
+            warm.fuel_limit = Some(limit);
+            return Ok(Some(Closed {
+                phase: OperatingPhase::Scram,
+                duct,
+                constraint: EjectorConstraint::FuelLimited,
+                unknown: limit.scale,
+                slope: None,
+            }));
+        }
+    }
     let mut zero = None;
     if !was_scram {
         match run(0.0, warm) {
@@ -98,17 +111,20 @@ pub fn scram(
         }
     }
     match run(1.0, warm) {
-        Ok(duct) => return Ok(full(duct)),
+        Ok(duct) => {
+            warm.fuel_limit = None;
+            return Ok(full(duct));
+        }
         Err(e) if is_choke(&e) => {}
         Err(e) => return Err(e),
     }
     // Dual-mode limit: the most duct fuel that does not choke the burner.
-    let zero = match zero.map_or_else(|| run(0.0, warm), Ok) {
-        Ok(d0) => d0,
-        Err(e) if is_choke(&e) => return Ok(None),
-        Err(e) => return Err(e),
+    let last = warm.fuel_limit.filter(|_| was_scram);
+    let Some((limit, duct)) = most_fuel_unchoked(|x| run(x, warm), zero, last, false)? else {
+        return Ok(None);
     };
-    let (scale, duct) = most_fuel_unchoked(|x| run(x, warm), zero)?;
+    warm.fuel_limit = Some(limit);
+    let scale = limit.scale;
     Ok(Some(Closed {
         phase: OperatingPhase::Scram,
         duct,
@@ -118,34 +134,80 @@ pub fn scram(
     }))
 }
 
+/// A duct-fuel scale at the burner's choking limit and the choking margin's slope there (per
+/// unit of scale), for the next limit's Newton start.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct FuelLimit {
+    /// The scale.
+    pub scale: f64,
+    /// The margin's slope, when two tried points were near enough the root to give it.
+    pub slope: Option<f64>,
+}
+
 /// The largest duct-fuel scale in [0, 1] at which `run` does not choke the burner, and its
-/// solution, given the solution `zero` at scale 0 and a choke at scale 1. The burner's
-/// choking margin is continuous in the fuel scale (negative beyond the limit, and the march's
-/// −(1 − x*/L) when it chokes inside), so Brent converges on it in about ten solutions where
-/// bisection to the same 1e-9 took thirty.
+/// solution, given a choke at scale 1; `zero` is the solution at scale 0 if already solved.
+/// `None` if the burner chokes even at scale 0, or, with `near_only`, if no limit is found
+/// near `last` (the limit may have left [0, 1]: the caller checks the ends). The burner's choking margin is continuous in
+/// the fuel scale (negative beyond the limit, and the march's −(1 − x*/L) when it chokes
+/// inside), so Brent converges on it in about ten solutions where bisection to the same 1e-9
+/// took thirty; from the previous limit (`last`, a step of the same flight before), Newton's
+/// step with its slope takes two to four (near the scram's edge, with hardly any duct fuel,
+/// the limit moves by half its value in a 0.001 change of Mach).
 fn most_fuel_unchoked(
     mut run: impl FnMut(f64) -> Result<DuctSolution, ArccError>,
-    zero: DuctSolution,
-) -> Result<(f64, DuctSolution), ArccError> {
-    let mut residual = |scale: f64| match run(scale) {
-        Ok(duct) => duct.margin,
-        Err(ArccError::ThermalChoke { margin }) => margin,
-        Err(e) if is_choke(&e) => -1.0,
-        Err(_) => f64::NAN,
+    zero: Option<DuctSolution>,
+    last: Option<FuelLimit>,
+    near_only: bool,
+) -> Result<Option<(FuelLimit, DuctSolution)>, ArccError> {
+    let mut tried = Tried::default();
+    let mut residual = |scale: f64| {
+        let duct = run(scale);
+        let r = match &duct {
+            Ok(duct) => duct.margin,
+            Err(ArccError::ThermalChoke { margin }) => *margin,
+            Err(e) if is_choke(e) => -1.0,
+            Err(_) => f64::NAN,
+        };
+        tried.record(scale, r, duct.ok())
     };
-    let Ok(root) = crate::numerics::brent(&mut residual, 0.0, 1.0, 1e-9, MAX_ITER) else {
-        return Ok((0.0, zero));
+    let tol = 1e-9;
+    let hint = last.map(|l| Hint {
+        guess: l.scale,
+        step: 0.1 * l.scale.max(1e-3),
+        slope: l.slope,
+    });
+    let root = match near_root(&mut residual, hint, 0.0, 1.0, tol) {
+        Some(x) => x,
+        None if near_only => return Ok(None),
+        None => {
+            let r0 = zero.map_or_else(|| residual(0.0), |d0| d0.margin);
+            if r0.is_nan() || r0 < 0.0 {
+                return Ok(None);
+            }
+            match crate::numerics::brent(&mut residual, 0.0, 1.0, tol, MAX_ITER) {
+                Ok(r) => r.x,
+                Err(_) => 0.0,
+            }
+        }
     };
     // The unchoked side of the root.
+    let slope = tried.slope_at(root, 10.0 * tol);
+    let limit = |scale| FuelLimit { scale, slope };
+    if let Some(d) = tried.solution_at(root) {
+        return Ok(Some((limit(root), d)));
+    }
+    if let Some(d0) = zero.filter(|_| root == 0.0) {
+        return Ok(Some((limit(0.0), d0)));
+    }
     for k in 0..40 {
-        let trial = (root.x * (1.0 - 1e-9 * f64::from(k * k))).max(0.0);
+        let trial = (root * (1.0 - 1e-9 * f64::from(k * k))).max(0.0);
         match run(trial) {
-            Ok(dm) => return Ok((trial, dm)),
+            Ok(dm) => return Ok(Some((limit(trial), dm))),
             Err(e) if is_choke(&e) => {}
             Err(e) => return Err(e),
         }
     }
-    Ok((0.0, zero))
+    Ok(zero.map(|d0| (limit(0.0), d0)))
 }
 
 /// Ram: the started capture behind a normal shock, subsonic burning, thermally choked at
@@ -242,6 +304,82 @@ pub fn ram(
     Ok(closed(duct, EjectorConstraint::ThermalChoke, scale, slope))
 }
 
+/// The ejector's residual for a duct solution: positive while the burned flow leaves against
+/// p∞ unchoked; zero where its pressure falls to p∞ or where the burner reaches its choking
+/// limit, whichever comes first. The choking margin is continuous through the limit (negative
+/// beyond it), so the residual is too, and Brent converges superlinearly on either condition
+/// instead of bisecting a jump.
+fn ejector_residual(duct: &Result<DuctSolution, ArccError>, p_inf_pa: f64) -> f64 {
+    match duct {
+        Ok(duct) if duct.burned_5.mach() < 1.0 => {
+            (duct.burned_5.p_pa / p_inf_pa - 1.0).min(MARGIN_WEIGHT * duct.margin)
+        }
+        Ok(_) => -1.0,
+        Err(ArccError::ThermalChoke { margin }) => MARGIN_WEIGHT * margin,
+        Err(e) if is_choke(e) => -1.0,
+        Err(_) => f64::NAN,
+    }
+}
+
+/// The duct with its air choked beside the plume (or the struts) at `air`, in Fabri's
+/// supersonic regime: the mixed flow stays supersonic and the back pressure no longer reaches
+/// upstream (a subsonic exit above p∞ cannot leave the duct); the duct fuel cut back to what
+/// the supersonic burner passes, as in scram. `subsonic` where even no duct fuel chokes it.
+fn fabri_regime(
+    d: &DuctInputs,
+    air: f64,
+    p0: f64,
+    warm: &mut ExitWarm,
+    subsonic: DuctSolution,
+) -> Result<DuctSolution, ArccError> {
+    let fabri = Branches {
+        air: Branch::Subsonic,
+        mixed: Branch::Supersonic,
+    };
+    let last = warm.fuel_limit;
+    let mut run = |scale: f64| solve(d, air, p0, fabri, scale, warm);
+    let duct = match run(1.0) {
+        Ok(sup) => sup,
+        Err(e) if is_choke(&e) => match most_fuel_unchoked(&mut run, None, last, false)? {
+            Some((limit, sup)) => {
+                warm.fuel_limit = Some(limit);
+                sup
+            }
+            None => subsonic,
+        },
+        Err(_) => subsonic,
+    };
+    Ok(duct)
+}
+
+/// The Fabri limit near `guess`: the largest air flow below `upper` whose fill
+/// ([`fabri_fill`]) is still negative, by a root of the fill alone (no duct solved).
+fn fabri_limit_near(d: &DuctInputs, p0: f64, guess: f64, upper: f64) -> Option<f64> {
+    let fill = |air: f64| fabri_fill(d, air, p0);
+    if guess <= 0.0 || guess >= upper {
+        return None;
+    }
+    let tol = REL_TOL * upper;
+    let r = crate::numerics::brent_near(
+        fill,
+        guess,
+        1e-4 * guess,
+        1e-4 * upper,
+        upper,
+        tol,
+        MAX_ITER,
+    )
+    .ok()?;
+    let mut air = r.x;
+    for _ in 0..40 {
+        if fill(air) < 0.0 {
+            return Some(air);
+        }
+        air *= 1.0 - 1e-9;
+    }
+    None
+}
+
 /// Ejector: the entrained air flow that lets the burned flow leave the duct.
 pub fn ejector(
     d: &DuctInputs,
@@ -262,22 +400,32 @@ pub fn ejector(
     if capture < upper {
         (upper, cap) = (capture, EjectorConstraint::Capture);
     }
-    // Positive while the burned flow leaves against p∞ unchoked; zero where its pressure falls
-    // to p∞ or where the burner reaches its choking limit, whichever comes first. The choking
-    // margin is continuous through the limit (negative beyond it), so the residual is too, and
-    // Brent converges superlinearly on either condition instead of bisecting a jump.
+    let closed = |duct, constraint, unknown, slope| {
+        Some(Closed {
+            phase: OperatingPhase::Ejector,
+            duct,
+            constraint,
+            unknown,
+            slope,
+        })
+    };
+    // Still at the Fabri limit of the previous call: the limit from the fill, and one duct
+    // solution there. The burned flow still leaving unchoked against p∞ there means no root
+    // below it (the result the search below would reach by bisecting the residual's jump).
+    if let Some(g) = warm.fabri_air_kg_s.take() {
+        if let Some(air) = fabri_limit_near(d, p0, g, upper) {
+            let duct = solve(d, air, p0, Branch::Subsonic, 1.0, warm);
+            if ejector_residual(&duct, p_inf_pa) > 0.0 {
+                let duct = fabri_regime(d, air, p0, warm, duct?)?;
+                warm.fabri_air_kg_s = Some(air);
+                return Ok(closed(duct, EjectorConstraint::FabriLimit, air, None));
+            }
+        }
+    }
     let mut tried = Tried::default();
     let mut residual = |air: f64| {
         let duct = solve(d, air, p0, Branch::Subsonic, 1.0, warm);
-        let r = match &duct {
-            Ok(duct) if duct.burned_5.mach() < 1.0 => {
-                (duct.burned_5.p_pa / p_inf_pa - 1.0).min(MARGIN_WEIGHT * duct.margin)
-            }
-            Ok(_) => -1.0,
-            Err(ArccError::ThermalChoke { margin }) => MARGIN_WEIGHT * margin,
-            Err(e) if is_choke(e) => -1.0,
-            Err(_) => f64::NAN,
-        };
+        let r = ejector_residual(&duct, p_inf_pa);
         tried.record(air, r, duct.ok())
     };
     let lo = upper * 1e-4;
@@ -294,14 +442,11 @@ pub fn ejector(
                     return Ok(None); // the duct swallows the whole started capture: ram or scram
                 }
                 let air = upper * (1.0 - 1e-9);
-                let duct = solve(d, air, p0, Branch::Subsonic, 1.0, warm)?;
-                return Ok(Some(Closed {
-                    phase: OperatingPhase::Ejector,
-                    duct,
-                    constraint: cap,
-                    unknown: air,
-                    slope: None,
-                }));
+                let mut duct = solve(d, air, p0, Branch::Subsonic, 1.0, warm)?;
+                if cap == EjectorConstraint::StrutChoke {
+                    duct = fabri_regime(d, air, p0, warm, duct)?;
+                }
+                return Ok(closed(duct, cap, air, None));
             }
             crate::numerics::brent(&mut residual, lo, upper, tol, MAX_ITER)?.x
         }
@@ -319,47 +464,24 @@ pub fn ejector(
         air *= 1.0 - 1e-9;
         duct = solve(d, air, p0, Branch::Subsonic, 1.0, warm);
     }
-    let mut duct = duct?;
+    let duct = duct?;
     // At the root the burner is at its choking limit (the exit is sonic in equilibrium), or
     // the exit pressure matches p∞, or neither: the root is a jump of the residual where the
     // air chokes beside the plume (the Fabri limit) or beside the struts with the exit still
     // above p∞ and unchoked.
-    let constraint = if duct.margin < JUMP_MARGIN {
-        EjectorConstraint::ExitChoked
-    } else if (duct.burned_5.p_pa / p_inf_pa - 1.0).abs() < JUMP_MARGIN {
-        EjectorConstraint::PressureMatch
+    if duct.margin < JUMP_MARGIN {
+        return Ok(closed(duct, EjectorConstraint::ExitChoked, air, slope));
+    }
+    if (duct.burned_5.p_pa / p_inf_pa - 1.0).abs() < JUMP_MARGIN {
+        return Ok(closed(duct, EjectorConstraint::PressureMatch, air, slope));
+    }
+    let more = solve(d, air * (1.0 + 1e-8), p0, Branch::Subsonic, 1.0, warm);
+    let strut = matches!(more, Err(ArccError::Choked { station, .. }) if station != FABRI);
+    let duct = fabri_regime(d, air, p0, warm, duct)?;
+    if strut {
+        Ok(closed(duct, EjectorConstraint::StrutChoke, air, None))
     } else {
-        let more = solve(d, air * (1.0 + 1e-8), p0, Branch::Subsonic, 1.0, warm);
-        let strut = matches!(more, Err(ArccError::Choked { station, .. }) if station != FABRI);
-        // Fabri's supersonic regime: the air choked beside the plume, the mixed flow stays
-        // supersonic and the back pressure no longer reaches upstream (a subsonic exit above
-        // p∞ cannot leave the duct).
-        let fabri = Branches {
-            air: Branch::Subsonic,
-            mixed: Branch::Supersonic,
-        };
-        let mut run = |scale: f64| solve(d, air, p0, fabri, scale, warm);
-        match run(1.0) {
-            Ok(sup) => duct = sup,
-            Err(e) if is_choke(&e) => {
-                // The duct fuel cut back to what the supersonic burner passes, as in scram.
-                if let Ok(zero) = run(0.0) {
-                    duct = most_fuel_unchoked(run, zero)?.1;
-                }
-            }
-            Err(_) => {}
-        }
-        if strut {
-            EjectorConstraint::StrutChoke
-        } else {
-            EjectorConstraint::FabriLimit
-        }
-    };
-    Ok(Some(Closed {
-        phase: OperatingPhase::Ejector,
-        duct,
-        constraint,
-        unknown: air,
-        slope,
-    }))
+        warm.fabri_air_kg_s = Some(air);
+        Ok(closed(duct, EjectorConstraint::FabriLimit, air, None))
+    }
 }

@@ -103,6 +103,80 @@ impl From<Branch> for Branches {
     }
 }
 
+/// The air on its way to the ejector: stations 1 and 2, and at rest and sonic behind the
+/// struts (their drag a loss of its total pressure).
+struct Passage {
+    air_1: Flow,
+    air_2: Flow,
+    air_rest: Flow,
+    sonic: Flow,
+    strut_drag: f64,
+}
+
+fn passage(
+    d: &DuctInputs,
+    air_kg_s: f64,
+    air_p0_pa: f64,
+    branch: Branch,
+) -> Result<Passage, ArccError> {
+    let p = d.params;
+    let passage = p.strut_passage_area_m2();
+    let air_1 = match branch {
+        Branch::Subsonic => at_area(
+            d.air_at_1.gas,
+            d.air_t0_k,
+            air_p0_pa,
+            air_kg_s,
+            p.duct_area_m2(),
+            Branch::Subsonic,
+        )?,
+        Branch::Supersonic => Flow {
+            mass_flow_kg_s: air_kg_s,
+            ..d.air_at_1
+        },
+    };
+    let rho_v2 = air_1.props().density_kg_m3 * air_1.v_m_s * air_1.v_m_s;
+    let frontal = p.rocket_exit_area_m2() + p.strut_blockage_m2;
+    let strut_drag = p.strut_drag_coefficient * 0.5 * rho_v2 * frontal;
+    let p0_2 = (air_p0_pa - strut_drag / passage).max(0.5 * air_p0_pa);
+    let air_2 = at_area(d.air_at_1.gas, d.air_t0_k, p0_2, air_kg_s, passage, branch)?;
+    let air_rest = Flow::at_rest(air_2.gas, d.air_t0_k, p0_2, air_2.mass_flow_kg_s);
+    let sonic = air_rest.sonic()?;
+    Ok(Passage {
+        air_1,
+        air_2,
+        air_rest,
+        sonic,
+        strut_drag,
+    })
+}
+
+/// The duct's fill at the ejector pressure `p3`: the plume's and the air's isentropic areas
+/// over the duct's, less 1. A pressure a stream cannot reach isentropically (above its
+/// stagnation pressure, or so low that its temperature leaves the species data) needs an
+/// unbounded area.
+fn fill_at(prim: &Flow, air_rest: &Flow, area: f64, p3: f64) -> f64 {
+    let stream_area = |f: Result<Flow, ArccError>| f.map_or(f64::INFINITY, |f| f.area_m2());
+    let a = stream_area(prim.isentropic_to(p3)) + stream_area(air_rest.isentropic_to(p3));
+    (a / area - 1.0).min(1e3)
+}
+
+/// The subsonic duct's fill where `air_kg_s` of air at total pressure `air_p0_pa` is sonic
+/// beside the plume: negative while the air passes, zero at the Fabri limit, positive beyond
+/// it (and 1 where the air chokes before, at station 1 or beside the struts). Continuous in the
+/// air flow, so the Fabri limit is a root of its own, found without solving the duct.
+pub fn fabri_fill(d: &DuctInputs, air_kg_s: f64, air_p0_pa: f64) -> f64 {
+    match passage(d, air_kg_s, air_p0_pa, Branch::Subsonic) {
+        Ok(a) => fill_at(
+            &d.primary.exit,
+            &a.air_rest,
+            d.params.duct_area_m2(),
+            a.sonic.p_pa,
+        ),
+        Err(_) => 1.0,
+    }
+}
+
 /// Skin-friction coefficient of a wall of length `length_m` under `f`.
 fn cf(p: &ArccParams, f: &Flow, length_m: f64) -> f64 {
     let props = f.props();
@@ -137,37 +211,16 @@ pub fn solve(
     let Branches { air: branch, mixed } = branches.into();
     let p = d.params;
     let area = p.duct_area_m2();
-    let passage = p.strut_passage_area_m2();
     let prim = d.primary.exit;
-    let air_1 = match branch {
-        Branch::Subsonic => at_area(
-            d.air_at_1.gas,
-            d.air_t0_k,
-            air_p0_pa,
-            air_kg_s,
-            area,
-            Branch::Subsonic,
-        )?,
-        Branch::Supersonic => Flow {
-            mass_flow_kg_s: air_kg_s,
-            ..d.air_at_1
-        },
-    };
-    let rho_v2 = air_1.props().density_kg_m3 * air_1.v_m_s * air_1.v_m_s;
-    let frontal = p.rocket_exit_area_m2() + p.strut_blockage_m2;
-    let strut_drag = p.strut_drag_coefficient * 0.5 * rho_v2 * frontal;
-    let p0_2 = (air_p0_pa - strut_drag / passage).max(0.5 * air_p0_pa);
-    let air_2 = at_area(d.air_at_1.gas, d.air_t0_k, p0_2, air_kg_s, passage, branch)?;
-    // Ejector: A_p(p3) + A_s(p3) = A on the air's branch.
-    let air_rest = Flow::at_rest(air_2.gas, d.air_t0_k, p0_2, air_2.mass_flow_kg_s);
-    let sonic = air_rest.sonic()?;
-    // A pressure a stream cannot reach isentropically (above its stagnation pressure, or so low
-    // that its temperature leaves the species data) needs an unbounded area.
-    let fill = |p3: f64| -> f64 {
-        let stream_area = |f: Result<Flow, ArccError>| f.map_or(f64::INFINITY, |f| f.area_m2());
-        let a = stream_area(prim.isentropic_to(p3)) + stream_area(air_rest.isentropic_to(p3));
-        (a / area - 1.0).min(1e3)
-    };
+    let Passage {
+        air_1,
+        air_2,
+        air_rest,
+        sonic,
+        strut_drag,
+    } = passage(d, air_kg_s, air_p0_pa, branch)?;
+    let p0_2 = air_rest.p_pa;
+    let fill = |p3: f64| fill_at(&prim, &air_rest, area, p3);
     // The sonic air is the narrowest it can be. On the supersonic branch a plume that cannot
     // reach that pressure (its stagnation pressure is lower) fills the duct only at lower
     // pressures: step down from p* until the two fit.

@@ -316,6 +316,7 @@ impl ArccEngine {
             friction_n: b.friction_n,
             half_heat_x_m: p.combustor_length_m / (1.0 + theta),
             profile: b.profile,
+            choked_at_m: b.choked_at_m,
             frozen_minus_equilibrium: [
                 b.exit.t_k / b5.t_k - 1.0,
                 b.exit.p_pa / b5.p_pa - 1.0,

@@ -135,6 +135,9 @@ pub struct BurnerReport {
     pub profile: [super::burner::ProfilePoint; 6],
     /// The marched frozen exit's T, p and V over the equilibrium exit's, less 1.
     pub frozen_minus_equilibrium: [f64; 3],
+    /// Where the frozen march reached M = 1 before the burner's end (m), if it did: the
+    /// exit is the equilibrium control volume's, which decides the choke.
+    pub choked_at_m: Option<f64>,
 }
 
 impl ArccOutputs {
