@@ -321,9 +321,11 @@ pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate
             return Err(bad_args("FMUstate"));
         }
         if !(*state).is_null() {
-            // The host passes a previous state back to be overwritten: one of ours only.
+            // The host passes a previous state back to be overwritten: one of ours only,
+            // overwritten in place.
             Core::<M>::from_host(*state as *const u8)?;
-            drop(Box::from_raw(*state as *mut Core<M>));
+            i.save_into(&mut *(*state as *mut Core<M>));
+            return Ok(fmi2OK);
         }
         let saved = i.save();
         *state = Box::into_raw(saved) as fmi2FMUstate;

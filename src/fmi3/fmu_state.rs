@@ -21,7 +21,8 @@ pub unsafe fn get_fmu_state<M: Model>(c: fmi3Instance, state: *mut fmi3FMUState)
         }
         if !(*state).is_null() {
             Core::<M>::from_host(*state as *const u8)?;
-            drop(Box::from_raw(*state as *mut Core<M>));
+            i.save_into(&mut *(*state as *mut Core<M>));
+            return Ok(fmi3OK);
         }
         *state = Box::into_raw(i.save()) as fmi3FMUState;
         Ok(fmi3OK)

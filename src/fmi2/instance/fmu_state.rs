@@ -54,6 +54,13 @@ impl<M: Model> Instance<M> {
         Box::new(core)
     }
 
+    /// fmi2GetFMUstate into a state the host passes back: overwritten in place, so that a
+    /// host saving before every step (the master's rollback) does not reallocate the box.
+    pub fn save_into(&self, saved: &mut Core<M>) {
+        saved.clone_from(&self.core);
+        saved.state = self.state;
+    }
+
     /// fmi2SetFMUstate.
     pub fn restore(&mut self, core: &Core<M>) {
         self.core = core.clone();
