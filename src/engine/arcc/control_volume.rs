@@ -43,7 +43,7 @@ pub struct ExitWarm {
     /// The last duct-fuel scale at the burner's choking limit and its slope (scram,
     /// `FuelLimited`, or the ejector in Fabri's supersonic regime): where the next limit's
     /// search starts ([`super::cycle`]).
-    pub fuel_limit: Option<super::cycle::FuelLimit>,
+    pub fuel_limit: Option<super::limits::FuelLimit>,
     /// The ejector's last air flow at the Fabri limit (kg/s), while it stays there: the next
     /// call finds the limit from it by its fill alone and solves the duct once.
     pub fabri_air_kg_s: Option<f64>,

@@ -26,6 +26,7 @@ pub mod gas;
 pub mod inlet;
 mod inputs;
 mod isentrope;
+mod limits;
 pub mod nozzle;
 mod outputs;
 pub mod params;
