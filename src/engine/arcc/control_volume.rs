@@ -207,7 +207,7 @@ const FLUX_ROUNDING: f64 = 1e-13;
 /// ρ(V) V A − ṁ. It rises from −ṁ at rest to a maximum at the (equilibrium) sonic point and
 /// falls back to −ṁ at p = 0: the two roots are the subsonic and supersonic exits, and a
 /// negative maximum is thermal choking. The maximum is at the equilibrium sonic speed
-/// ([`sonic_speed`]); each root by Newton's method from a quadratic model of the flux about
+/// (`sonic_speed`); each root by Newton's method from a quadratic model of the flux about
 /// it ([`crate::numerics::newton_near`]), else by Brent. The state of the last speed tried is
 /// kept, so the root's own equilibrium is not solved twice.
 #[allow(clippy::too_many_arguments)]

@@ -5,7 +5,7 @@
 //! |---|---|---|
 //! | scram | none (air = the started capture, supersonic 1 → 5) | the burner does not choke; if it would, the duct fuel is cut back until it does not (dual-mode limit) |
 //! | ram | the duct-fuel scale behind the normal shock of the started capture (the constant-area isolator's only subsonic state) | thermal choking at the burner exit, M5 = 1; where even the full duct fuel leaves the burner unchoked, the normal shock (a fallback behind scram); where it chokes with none, the inlet unstarts (the ejector's closure) |
-//! | ejector (and the ram with its inlet unstarted, where the ramp shock is attached) | the entrained air flow, up to the Fabri limit, the struts' choking and the capture | the burned flow leaves the duct: p5 = p∞ with M5 < 1, or M5 = 1; at the Fabri limit, Fabri's supersonic regime ([`super::limits`]) |
+//! | ejector (and the ram with its inlet unstarted, where the ramp shock is attached) | the entrained air flow, up to the Fabri limit, the struts' choking and the capture | the burned flow leaves the duct: p5 = p∞ with M5 < 1, or M5 = 1; at the Fabri limit, Fabri's supersonic regime (`limits.rs`) |
 //! | rocket | none | no air: q∞ below `airbreathing_q_min_pa`, or no other phase closes |
 //!
 //! The phases are tried fastest first. A started inlet stays started: when the previous call

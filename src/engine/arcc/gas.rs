@@ -264,7 +264,7 @@ impl Flow {
     }
 
     /// Stagnation temperature and pressure (K, Pa): the isentrope to V = 0
-    /// ([`super::isentrope::stagnation`]).
+    /// (`isentrope::stagnation`).
     pub fn stagnation(&self) -> Result<(f64, f64), ArccError> {
         super::isentrope::stagnation(self)
     }
@@ -294,7 +294,7 @@ impl Flow {
     }
 
     /// The isentropic sonic state of this stream (the throat of its stream tube), by a root
-    /// in T on its isentrope ([`super::isentrope::sonic`]).
+    /// in T on its isentrope (`isentrope::sonic`).
     pub fn sonic(&self) -> Result<Flow, ArccError> {
         super::isentrope::sonic(self)
     }
