@@ -1,5 +1,5 @@
 //! One FMU instance: the model, its values, its call-sequence state and its logger. Saving,
-//! restoring and serializing its state are in [`fmu_state`].
+//! restoring and serializing its state are in `fmu_state`.
 
 mod fmu_state;
 
@@ -21,9 +21,9 @@ pub struct Instance<M: Model> {
     outputs_dirty: bool,
 }
 
-/// Everything that a saved FMU state holds. `#[repr(C)]` puts [`Core::tag`] first, so that
+/// Everything that a saved FMU state holds. `#[repr(C)]` puts `Core::tag` first, so that
 /// a state pointer handed back by the host can be recognised before it is used as one
-/// (see [`fmu_state`]).
+/// (see `fmu_state`).
 #[derive(Clone, Serialize, Deserialize)]
 #[serde(bound = "M: Model")]
 #[repr(C)]

@@ -1,5 +1,5 @@
 //! The FMI 3.0 co-simulation functions, generic over [`Model`]: the call-sequence check and
-//! panic containment ([`with`]), instantiation, the life cycle, the values and the step. The
+//! panic containment (`with`), instantiation, the life cycle, the values and the step. The
 //! FMU state is in [`super::fmu_state`], the dependencies in [`super::dependencies`], the
 //! functions that are not provided in [`super::refused`].
 //!

@@ -10,7 +10,7 @@
 //!   `tan β = [M² − 1 + 2λ cos((4π + acos χ)/3)] / (3a t)`. No attached shock when λ² < 0
 //!   or |χ| > 1 (beyond θ_max). At small θ the form loses digits to cancellation; one Newton
 //!   step on θ–β–M ([`theta_from_beta`]) restores them. Checked against the bracketed root
-//!   of [`super::oblique_shock`] in the tests below.
+//!   of [`super::oblique_shock()`] in the tests below.
 //! * The jump: `p2/p1 = 1 + 2γ/(γ+1)(M² sin²β − 1)` (NACA 1135 eq. 93).
 //! * Expansion: `ν(M2) = ν(M1) + |θ|` ([`super::prandtl_meyer`], inverted by a safeguarded
 //!   Newton iteration here) and the isentropic

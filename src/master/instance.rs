@@ -1,5 +1,5 @@
 //! One instantiated FMU, with safe calls that turn every status into a typed result. The
-//! calls go through a [`Backend`], one per FMI version (`instance_fmi2.rs`,
+//! calls go through a `Backend`, one per FMI version (`instance_fmi2.rs`,
 //! `instance_fmi3.rs`), so that the simulation loop never asks which version a component is.
 
 use super::error::{MasterError, Result};

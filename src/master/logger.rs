@@ -1,6 +1,6 @@
 //! The host side of the FMI logger: `logger.c` formats the variadic message and calls
 #![allow(non_upper_case_globals)]
-//! [`sink`] with the finished text. Each instance keeps its last messages so that an error
+//! `sink` with the finished text. Each instance keeps its last messages so that an error
 //! can quote what the FMU said.
 
 use crate::fmi2::ffi::*;

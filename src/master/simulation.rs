@@ -1,7 +1,7 @@
 //! Running a system: initialization, Gauss-Seidel or Jacobi macro steps, propagation through
 //! feedthrough and loops at every communication point, rollback on fmi2Discard, and stop
 //! conditions. Variable steps live in [`super::control`]; the Jacobi sweep and its
-//! choice of threads in [`jacobi`].
+//! choice of threads in `jacobi`.
 
 mod jacobi;
 

@@ -4,7 +4,7 @@
 //!   duct swallows what the cycle asks (A∞ ≈ A1 at low speed, A∞ < A1 with spillage), up to
 //!   its own choking.
 //! - Supersonic flight, inlet started: the weak oblique shock of the forebody ramp at δb + α
-//!   ([`crate::gasdynamics::oblique_shock`], NACA 1135 eqs. 148–150, with the free stream's
+//!   ([`crate::gasdynamics::oblique_shock()`], NACA 1135 eqs. 148–150, with the free stream's
 //!   own γ ahead of the shock) gives the state at station 1. The captured air is eq. 2.3.4,
 //!   ṁ1 = ρ∞V∞A1 sin σ / sin(σ − δ) (all of A1 behind the shock, the shock on or ahead of the
 //!   lip), capped by the free-stream tube the lip can see, ρ∞V∞·b·(L sin δ + h cos δ) (shock
