@@ -124,6 +124,11 @@ pub fn scram(
             Err(e) => return Err(e),
         }
     }
+    if let Some(d0) = zero.filter(|_| d.duct_fuel_kg_s(air, 1.0) <= 0.0) {
+        // No duct fuel asked beyond the rockets' hydrogen: the full duct is the one solved.
+        warm.fuel_limit = None;
+        return Ok(full(d0));
+    }
     match run(1.0, warm) {
         Ok(duct) => {
             warm.fuel_limit = None;
@@ -209,6 +214,11 @@ pub fn ram(
                 // Even the full duct fuel leaves the burner unchoked behind the normal shock.
                 let duct = tried.solution_at(1.0).map_or_else(|| run(1.0, warm), Ok)?;
                 return Ok(closed(duct, EjectorConstraint::NormalShock, 1.0, None));
+            }
+            if d.duct_fuel_kg_s(air, 1.0) <= 0.0 {
+                // No duct fuel to cut back (the rockets' exhaust brings more hydrogen than the
+                // asked equivalence ratio needs): the burner chokes without it too.
+                return Ok(None); // the inlet unstarts
             }
             let r_none = residual(0.0);
             if r_none.is_nan() || r_none < 0.0 {

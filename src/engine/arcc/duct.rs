@@ -51,6 +51,18 @@ pub struct DuctInputs<'a> {
     pub hydrogen: Gas,
 }
 
+impl DuctInputs<'_> {
+    /// The duct fuel (kg/s) for `air_kg_s` of air at the fuel scale `scale`: what the asked
+    /// overall equivalence ratio needs beyond the hydrogen in the rockets' exhaust (its excess
+    /// over their own oxygen, stoichiometric O/F 7.937), none where that excess suffices.
+    pub fn duct_fuel_kg_s(&self, air_kg_s: f64, scale: f64) -> f64 {
+        let of = self.primary.mixture_ratio;
+        let h2_excess = self.primary.mass_flow_kg_s * (1.0 - of / 7.937).max(0.0) / (1.0 + of);
+        scale
+            * (self.duct_equivalence_ratio * STOICHIOMETRIC_H2_AIR * air_kg_s - h2_excess).max(0.0)
+    }
+}
+
 /// The duct's stations for one air flow.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct DuctSolution {
@@ -301,11 +313,7 @@ pub fn solve(
     );
     let mixed_4 = frozen_exit(&gas4, mdot4, i4, h4, area, mixed, air_3.t_k)?.flow;
     // Burning 4 → 5.
-    // Hydrogen in the exhaust beyond the rockets' own oxygen (stoichiometric O/F 7.937).
-    let of = d.primary.mixture_ratio;
-    let h2_excess = d.primary.mass_flow_kg_s * (1.0 - of / 7.937).max(0.0) / (1.0 + of);
-    let duct_fuel = fuel_scale
-        * (d.duct_equivalence_ratio * STOICHIOMETRIC_H2_AIR * air_kg_s - h2_excess).max(0.0);
+    let duct_fuel = d.duct_fuel_kg_s(air_kg_s, fuel_scale);
     let h_h2 = d.hydrogen.at(burner::COOLANT_SUPPLY_T_K, 1e5).enthalpy_j_kg;
     // The duct fuel joins at the head (no axial momentum): ṁ, I and H conserved, frozen.
     let head_kg_s = mdot4 + duct_fuel;
