@@ -15,7 +15,7 @@
 //! solution stops existing.
 
 use super::control_volume::ExitWarm;
-use super::duct::{solve, DuctInputs, DuctSolution, FABRI};
+use super::duct::{air_passage_chokes, solve, DuctInputs, DuctSolution};
 use super::gas::Branch;
 use super::inlet::InletState;
 pub use super::limits::FuelLimit;
@@ -94,12 +94,12 @@ pub fn scram(
     let air = s.flow.mass_flow_kg_s;
     let run =
         |scale: f64, warm: &mut ExitWarm| solve(d, air, s.p0_pa, Branch::Supersonic, scale, warm);
-    let full = |duct| {
+    let closed = |duct, constraint, unknown| {
         Some(Closed {
             phase: OperatingPhase::Scram,
             duct,
-            constraint: EjectorConstraint::Capture,
-            unknown: 1.0,
+            constraint,
+            unknown,
             slope: None,
         })
     };
@@ -107,13 +107,7 @@ pub fn scram(
     if let Some(last) = warm.fuel_limit.filter(|_| was_scram) {
         if let Some((limit, duct)) = most_fuel_unchoked(|x| run(x, warm), None, Some(last), true)? {
             warm.fuel_limit = Some(limit);
-            return Ok(Some(Closed {
-                phase: OperatingPhase::Scram,
-                duct,
-                constraint: EjectorConstraint::FuelLimited,
-                unknown: limit.scale,
-                slope: None,
-            }));
+            return Ok(closed(duct, EjectorConstraint::FuelLimited, limit.scale));
         }
     }
     let mut zero = None;
@@ -124,33 +118,26 @@ pub fn scram(
             Err(e) => return Err(e),
         }
     }
-    if let Some(d0) = zero.filter(|_| d.duct_fuel_kg_s(air, 1.0) <= 0.0) {
+    let full_fuel = match zero.filter(|_| d.duct_fuel_kg_s(air, 1.0) <= 0.0) {
         // No duct fuel asked beyond the rockets' hydrogen: the full duct is the one solved.
+        Some(d0) => Some(d0),
+        None => match run(1.0, warm) {
+            Ok(duct) => Some(duct),
+            Err(e) if is_choke(&e) => None,
+            Err(e) => return Err(e),
+        },
+    };
+    if let Some(duct) = full_fuel {
         warm.fuel_limit = None;
-        return Ok(full(d0));
+        return Ok(closed(duct, EjectorConstraint::Capture, 1.0));
     }
-    match run(1.0, warm) {
-        Ok(duct) => {
-            warm.fuel_limit = None;
-            return Ok(full(duct));
-        }
-        Err(e) if is_choke(&e) => {}
-        Err(e) => return Err(e),
-    }
-    // Dual-mode limit: the most duct fuel that does not choke the burner.
-    let last = warm.fuel_limit.filter(|_| was_scram);
-    let Some((limit, duct)) = most_fuel_unchoked(|x| run(x, warm), zero, last, false)? else {
+    // Dual-mode limit: the most duct fuel that does not choke the burner (the search from the
+    // previous limit, if there was one, has failed above).
+    let Some((limit, duct)) = most_fuel_unchoked(|x| run(x, warm), zero, None, false)? else {
         return Ok(None);
     };
     warm.fuel_limit = Some(limit);
-    let scale = limit.scale;
-    Ok(Some(Closed {
-        phase: OperatingPhase::Scram,
-        duct,
-        constraint: EjectorConstraint::FuelLimited,
-        unknown: scale,
-        slope: None,
-    }))
+    Ok(closed(duct, EjectorConstraint::FuelLimited, limit.scale))
 }
 
 /// Ram: the started capture behind a normal shock, subsonic burning, thermally choked at
@@ -358,8 +345,7 @@ pub fn ejector(
     if (duct.burned_5.p_pa / p_inf_pa - 1.0).abs() < JUMP_MARGIN {
         return Ok(closed(duct, EjectorConstraint::PressureMatch, air, slope));
     }
-    let more = solve(d, air * (1.0 + 1e-8), p0, Branch::Subsonic, 1.0, warm);
-    let strut = matches!(more, Err(ArccError::Choked { station, .. }) if station != FABRI);
+    let strut = air_passage_chokes(d, air * (1.0 + 1e-8), p0);
     let duct = fabri_regime(d, air, p0, warm, duct)?;
     if strut {
         Ok(closed(duct, EjectorConstraint::StrutChoke, air, None))

@@ -29,7 +29,7 @@ use crate::aero::friction::{cf_compressible, reynolds_number};
 use crate::thermo::ElementBudget;
 
 /// The station named by the [`ArccError::Choked`] of the air at the Fabri limit.
-pub const FABRI: &str = "ejector (Fabri limit)";
+const FABRI: &str = "ejector (Fabri limit)";
 
 /// H2 mass per kg of air at stoichiometry: 2 × 2.016 g per 31.998 g O2, O2 mass fraction
 /// 0.2314 in dry air.
@@ -187,6 +187,16 @@ pub fn fabri_fill(d: &DuctInputs, air_kg_s: f64, air_p0_pa: f64) -> f64 {
         ),
         Err(_) => 1.0,
     }
+}
+
+/// True where `air_kg_s` of air at total pressure `air_p0_pa` chokes on its subsonic way to
+/// the ejector (station 1 or beside the struts) before it reaches the plume: the choke that
+/// [`solve`] reports ahead of the Fabri limit's.
+pub fn air_passage_chokes(d: &DuctInputs, air_kg_s: f64, air_p0_pa: f64) -> bool {
+    matches!(
+        passage(d, air_kg_s, air_p0_pa, Branch::Subsonic),
+        Err(ArccError::Choked { .. })
+    )
 }
 
 /// Skin-friction coefficient of a wall of length `length_m` under `f`.

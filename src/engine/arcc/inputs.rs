@@ -1,5 +1,5 @@
-//! The engine's inputs at a flight state of the standard atmosphere: the one way the
-//! benches, examples and tests build "full throttle on a line of constant q".
+//! The engine's inputs: their ranges, and at a flight state of the standard atmosphere the
+//! one way the benches, examples and tests build "full throttle on a line of constant q".
 
 use super::ArccInputs;
 use crate::atmosphere::{altitude_for_dynamic_pressure, ussa1976, AtmosphereError};
@@ -40,6 +40,53 @@ impl ArccInputs {
             .unwrap_or(0.0)
             .max(0.0);
         Self::full_throttle_at(mach, h, alpha_rad)
+    }
+
+    /// Each input within its range, or the error that names it.
+    pub(super) fn check(&self) -> Result<(), crate::validation::InvalidValue> {
+        use crate::validation::require;
+        require(
+            "mach",
+            self.mach,
+            (0.0..=40.0).contains(&self.mach),
+            "must be within 0..40",
+        )?;
+        require(
+            "ambient_pressure_pa",
+            self.ambient_pressure_pa,
+            self.ambient_pressure_pa >= 0.0,
+            "must not be negative",
+        )?;
+        require(
+            "ambient_temperature_k",
+            self.ambient_temperature_k,
+            self.ambient_temperature_k > 100.0 && self.ambient_temperature_k < 3000.0,
+            "must be within 100..3000 K",
+        )?;
+        require(
+            "alpha_rad",
+            self.alpha_rad,
+            self.alpha_rad.abs() <= std::f64::consts::PI,
+            "must be within ±π rad",
+        )?;
+        require(
+            "throttle",
+            self.throttle,
+            (0.0..=1.0).contains(&self.throttle),
+            "must be within 0..1",
+        )?;
+        require(
+            "mixture_ratio",
+            self.mixture_ratio,
+            (super::primary::OF_MIN..=super::primary::OF_MAX).contains(&self.mixture_ratio),
+            "must be within 3..8",
+        )?;
+        require(
+            "duct_equivalence_ratio",
+            self.duct_equivalence_ratio,
+            (0.0..=4.0).contains(&self.duct_equivalence_ratio),
+            "must be within 0..4",
+        )
     }
 }
 

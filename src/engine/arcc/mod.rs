@@ -167,7 +167,7 @@ impl ArccEngine {
 
     /// The engine at `x`, starting from (and updating) `warm`.
     pub fn evaluate(&self, x: &ArccInputs, warm: &mut Warm) -> Result<ArccOutputs, ArccError> {
-        check_inputs(x)?;
+        x.check()?;
         let p = &self.params;
         if x.throttle <= 0.0 {
             warm.phase = None;
@@ -372,50 +372,4 @@ fn reported_phase(closure: OperatingPhase, inlet: &inlet::InletState) -> Operati
     } else {
         closure
     }
-}
-
-fn check_inputs(x: &ArccInputs) -> Result<(), crate::validation::InvalidValue> {
-    use crate::validation::require;
-    require(
-        "mach",
-        x.mach,
-        (0.0..=40.0).contains(&x.mach),
-        "must be within 0..40",
-    )?;
-    require(
-        "ambient_pressure_pa",
-        x.ambient_pressure_pa,
-        x.ambient_pressure_pa >= 0.0,
-        "must not be negative",
-    )?;
-    require(
-        "ambient_temperature_k",
-        x.ambient_temperature_k,
-        x.ambient_temperature_k > 100.0 && x.ambient_temperature_k < 3000.0,
-        "must be within 100..3000 K",
-    )?;
-    require(
-        "alpha_rad",
-        x.alpha_rad,
-        x.alpha_rad.abs() <= std::f64::consts::PI,
-        "must be within ±π rad",
-    )?;
-    require(
-        "throttle",
-        x.throttle,
-        (0.0..=1.0).contains(&x.throttle),
-        "must be within 0..1",
-    )?;
-    require(
-        "mixture_ratio",
-        x.mixture_ratio,
-        (primary::OF_MIN..=primary::OF_MAX).contains(&x.mixture_ratio),
-        "must be within 3..8",
-    )?;
-    require(
-        "duct_equivalence_ratio",
-        x.duct_equivalence_ratio,
-        (0.0..=4.0).contains(&x.duct_equivalence_ratio),
-        "must be within 0..4",
-    )
 }
