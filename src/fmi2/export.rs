@@ -8,12 +8,17 @@
 
 use super::ffi::*;
 use super::guard::guarded;
-use super::instance::{Core, Failure, Instance};
+use super::instance::{Failure, Instance};
 use super::logger::Logger;
 use super::model::Model;
 use super::state_machine::{Call, State};
 use super::variables::VarType;
 use std::ffi::{c_char, CStr};
+
+mod fmu_state;
+pub use fmu_state::{
+    deserialize, free_fmu_state, get_fmu_state, serialize, serialized_size, set_fmu_state,
+};
 
 /// The UTF-8 text behind a C string (None for NULL or invalid UTF-8); shared with `fmi3`.
 pub(crate) unsafe fn c_str<'a>(p: fmi2String) -> Option<&'a str> {
@@ -312,107 +317,6 @@ pub unsafe fn do_step<M: Model>(
     _no_prior: fmi2Boolean,
 ) -> fmi2Status {
     with::<M>(c, Call::DoStep, |i| i.do_step(t, h).map(|_| fmi2OK))
-}
-
-/// fmi2GetFMUstate.
-pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
-    with::<M>(c, Call::FmuState, |i| {
-        if state.is_null() {
-            return Err(bad_args("FMUstate"));
-        }
-        if !(*state).is_null() {
-            // The host passes a previous state back to be overwritten: one of ours only,
-            // overwritten in place.
-            Core::<M>::from_host(*state as *const u8)?;
-            i.save_into(&mut *(*state as *mut Core<M>));
-            return Ok(fmi2OK);
-        }
-        let saved = i.save();
-        *state = Box::into_raw(saved) as fmi2FMUstate;
-        Ok(fmi2OK)
-    })
-}
-
-/// fmi2SetFMUstate.
-pub unsafe fn set_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
-    with::<M>(c, Call::FmuState, |i| {
-        if state.is_null() {
-            return Err(bad_args("FMUstate"));
-        }
-        i.restore(Core::<M>::from_host(state as *const u8)?);
-        Ok(fmi2OK)
-    })
-}
-
-/// fmi2FreeFMUstate.
-pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
-    with::<M>(c, Call::FmuState, |_| {
-        if !state.is_null() && !(*state).is_null() {
-            Core::<M>::from_host(*state as *const u8)?;
-            drop(Box::from_raw(*state as *mut Core<M>));
-            *state = std::ptr::null_mut();
-        }
-        Ok(fmi2OK)
-    })
-}
-
-/// fmi2SerializedFMUstateSize.
-pub unsafe fn serialized_size<M: Model>(
-    c: fmi2Component,
-    state: fmi2FMUstate,
-    size: *mut usize,
-) -> fmi2Status {
-    with::<M>(c, Call::FmuState, |_| {
-        if state.is_null() || size.is_null() {
-            return Err(bad_args("FMUstate or size"));
-        }
-        *size = Instance::<M>::serialize(Core::<M>::from_host(state as *const u8)?)?.len();
-        Ok(fmi2OK)
-    })
-}
-
-/// fmi2SerializeFMUstate.
-pub unsafe fn serialize<M: Model>(
-    c: fmi2Component,
-    state: fmi2FMUstate,
-    out: *mut fmi2Byte,
-    size: usize,
-) -> fmi2Status {
-    with::<M>(c, Call::FmuState, |_| {
-        if state.is_null() || out.is_null() {
-            return Err(bad_args("FMUstate or buffer"));
-        }
-        let bytes = Instance::<M>::serialize(Core::<M>::from_host(state as *const u8)?)?;
-        if bytes.len() > size {
-            return Err((
-                fmi2Error,
-                format!(
-                    "buffer of {size} bytes is smaller than the {} needed",
-                    bytes.len()
-                ),
-            ));
-        }
-        std::ptr::copy_nonoverlapping(bytes.as_ptr() as *const c_char, out, bytes.len());
-        Ok(fmi2OK)
-    })
-}
-
-/// fmi2DeSerializeFMUstate.
-pub unsafe fn deserialize<M: Model>(
-    c: fmi2Component,
-    data: *const fmi2Byte,
-    size: usize,
-    state: *mut fmi2FMUstate,
-) -> fmi2Status {
-    with::<M>(c, Call::FmuState, |_| {
-        let bytes = slice(data as *const u8, size).ok_or_else(|| bad_args("serializedState"))?;
-        if state.is_null() {
-            return Err(bad_args("FMUstate"));
-        }
-        let core = Instance::<M>::deserialize(bytes)?;
-        *state = Box::into_raw(Box::new(core)) as fmi2FMUstate;
-        Ok(fmi2OK)
-    })
 }
 
 /// A function the FMU declares it does not provide (directional and output derivatives,

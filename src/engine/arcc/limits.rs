@@ -24,9 +24,10 @@ pub struct FuelLimit {
 /// `None` if the burner chokes even at scale 0, or, with `near_only`, if no limit is found
 /// near `last` (the limit may have left [0, 1]: the caller checks the ends). The burner's
 /// choking margin is continuous in the fuel scale (negative beyond the limit), so Brent
-/// converges on it in about ten solutions where bisection to the same 1e-9 took thirty; from the previous limit (`last`, a step of the same flight before), Newton's
-/// step with its slope takes two to four (near the scram's edge, with hardly any duct fuel,
-/// the limit moves by half its value in a 0.001 change of Mach).
+/// converges on it in about ten solutions where bisection to the same 1e-9 took thirty;
+/// from the previous limit (`last`, a step of the same flight before), Newton's step with
+/// its slope takes two to four (near the scram's edge, with hardly any duct fuel, the limit
+/// moves by half its value in a 0.001 change of Mach).
 pub(super) fn most_fuel_unchoked(
     mut run: impl FnMut(f64) -> Result<DuctSolution, ArccError>,
     zero: Option<DuctSolution>,
