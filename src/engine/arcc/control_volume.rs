@@ -27,6 +27,9 @@ pub struct ExitWarm {
     pub equilibrium: Option<EquilibriumState>,
     /// The last sonic speed (m/s).
     pub sonic_speed_m_s: Option<f64>,
+    /// The slope of a(V) − V at the last sonic speed (the last secant, dimensionless): the
+    /// next sonic search's first step is Newton's from it.
+    pub sonic_slope: Option<f64>,
     /// The last exit speed (m/s).
     pub exit_speed_m_s: Option<f64>,
     /// The last burner products' equilibrium ([`super::burner`]).
@@ -157,40 +160,64 @@ pub(super) fn equilibrium_warm_or_cold(
         .map_err(|source| ArccError::Thermo { what, source })
 }
 
+/// The sonic search's result: the speed, whether it converged, and the last secant slope of
+/// a(V) − V (the next search's Newton start).
+struct Sonic {
+    v_m_s: f64,
+    converged: bool,
+    slope: Option<f64>,
+}
+
 /// The root of `speed_of_sound(V) − V` from `start`, below `v_cap`: the equilibrium sonic
 /// speed. `speed_of_sound` is `None` where the state at V does not exist (below the species
-/// data), and the speed then halves. The first step is the fixed point's V₁ = a(V₀), the
-/// next ones the secant through the last two (Steffensen's acceleration of the same map); a
-/// secant step that leaves (0, v_cap) falls back to the fixed-point step. It stops at the
-/// first V with |a(V) − V| < SONIC_REL_TOL·V and returns that V, the last one evaluated
-/// (the flux is stationary there, so its value at V is the margin to 1e-18), with `true`;
-/// `false` with the last step's V when SONIC_ITERATIONS pass first.
+/// data), and the speed then halves. The first step is Newton's with `slope` (the previous
+/// search's last secant) when given, else the fixed point's V₁ = a(V₀); the next ones the
+/// secant through the last two (Steffensen's acceleration of the same map); a step that
+/// leaves (0, v_cap) falls back to the fixed-point step. It stops at the first V with
+/// |a(V) − V| < SONIC_REL_TOL·V and returns that V, the last one evaluated (the flux is
+/// stationary there, so its value at V is the margin to 1e-18), converged; not converged,
+/// with the last step's V, when SONIC_ITERATIONS pass first.
 fn sonic_speed(
     start: f64,
+    slope: Option<f64>,
     v_cap: f64,
     mut speed_of_sound: impl FnMut(f64) -> Option<f64>,
-) -> (f64, bool) {
+) -> Sonic {
     let mut v = start;
     let mut last: Option<(f64, f64)> = None;
+    let mut secant = None;
+    let mut first = slope.filter(|m| m.is_finite() && *m < 0.0);
     for _ in 0..SONIC_ITERATIONS {
         let Some(a) = speed_of_sound(v) else {
             v *= 0.5;
-            last = None;
+            (last, first) = (None, None);
             continue;
         };
         let a = a.min(v_cap);
         let f = a - v;
-        if f.abs() < SONIC_REL_TOL * v {
-            return (v, true);
+        if let Some((v0, f0)) = last.filter(|(v0, _)| *v0 != v) {
+            secant = Some((f - f0) / (v - v0)).filter(|m: &f64| m.is_finite() && *m != 0.0);
         }
-        let next = match last {
-            Some((v0, f0)) if f != f0 => v - f * (v - v0) / (f - f0),
+        if f.abs() < SONIC_REL_TOL * v {
+            return Sonic {
+                v_m_s: v,
+                converged: true,
+                slope: secant,
+            };
+        }
+        let next = match (last, first.take()) {
+            (Some((v0, f0)), _) if f != f0 => v - f * (v - v0) / (f - f0),
+            (None, Some(m)) => v - f / m,
             _ => a,
         };
         last = Some((v, f));
         v = if next > 0.0 && next < v_cap { next } else { a };
     }
-    (v, false)
+    Sonic {
+        v_m_s: v,
+        converged: false,
+        slope: secant,
+    }
 }
 
 /// The rounding level of the exit's relative mass-flux residual ρVA/ṁ − 1: the equilibrium
@@ -255,7 +282,11 @@ pub fn equilibrium_exit(
         .sonic_speed_m_s
         .filter(|v| *v > 0.0 && *v < 0.999 * v_top)
         .unwrap_or(0.3 * v_top);
-    let (v_s, evaluated) = sonic_speed(start, 0.999 * v_top, |v| state(v, &mut at).ok());
+    let sonic = sonic_speed(start, hints.sonic_slope, 0.999 * v_top, |v| {
+        state(v, &mut at).ok()
+    });
+    let (v_s, evaluated) = (sonic.v_m_s, sonic.converged);
+    hints.sonic_slope = sonic.slope;
     let margin = if evaluated && at.v == v_s {
         at.flux
     } else {

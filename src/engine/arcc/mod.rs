@@ -121,9 +121,11 @@ pub struct Warm {
     /// next call in the same phase starts with Newton's step.
     #[serde(default)]
     pub slope: Option<f64>,
-    /// The burner exit's equilibrium and speeds, to start the next one from.
+    /// The burner exit's equilibrium and speeds, to start the next one from: one set per
+    /// closure (scram, ram, ejector), so that the solutions that rule a phase out (another
+    /// air flow and total pressure, another branch) do not start the closing phase's.
     #[serde(skip)]
-    pub burner: ExitWarm,
+    pub burner: [ExitWarm; 3],
 }
 
 impl Warm {
@@ -236,7 +238,11 @@ impl ArccEngine {
                     .then_some(warm.unknown)
                     .flatten()
                     .map(|u| cycle::Hint::from_history(u, warm.unknown_before, warm.slope));
-                let eq = &mut warm.burner;
+                let eq = &mut warm.burner[match ph {
+                    OperatingPhase::Scram => 0,
+                    OperatingPhase::Ram => 1,
+                    _ => 2,
+                }];
                 let r = match ph {
                     OperatingPhase::Scram => {
                         cycle::scram(&d, &inl, eq, warm.phase == Some(OperatingPhase::Scram))
