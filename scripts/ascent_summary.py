@@ -145,27 +145,54 @@ def polyline(points, sx, sy, colour, width=1.5, dash=""):
             f'points="{d}"/>')
 
 
-def panel(x0, y0, w, h, xr, yr, xlabel, ylabel, title, digits=4):
-    """A framed panel at (x0, y0), w x h px, over ranges xr and yr: its SVG elements (frame,
-    title, axis labels, six ticks a side to `digits` significant digits) and the two scale
-    functions from data to px."""
+def nice_step(span, n=6):
+    """The tick step 1, 2, 2.5 or 5 times a power of ten that cuts `span` into about `n`."""
+    raw = span / n
+    mag = 10 ** math.floor(math.log10(raw))
+    return next(m * mag for m in (1, 2, 2.5, 5, 10) if m * mag >= raw * 0.999)
+
+
+def nice_range(lo, hi, step=None):
+    """(lo, hi) widened to whole ticks, and the tick step (`nice_step` unless given)."""
+    if hi - lo < 1e-12:
+        lo, hi = lo - 1, hi + 1
+    step = step or nice_step(hi - lo)
+    return (math.floor(lo / step + 1e-9) * step, math.ceil(hi / step - 1e-9) * step), step
+
+
+def panel(x0, y0, w, h, xr, yr, xlabel, ylabel, title, xstep=None, ystep=None):
+    """A framed panel at (x0, y0), w x h px, over ranges xr and yr widened to whole ticks
+    (`nice_range`): its SVG elements (frame, light grid at the ticks, title, axis labels) and
+    the two scale functions from data to px."""
+    xr, xs = nice_range(*xr, xstep)
+    yr, ys = nice_range(*yr, ystep)
     sx = lambda x: x0 + (x - xr[0]) / (xr[1] - xr[0]) * w
     sy = lambda y: y0 + h - (y - yr[0]) / (yr[1] - yr[0]) * h
-    out = [f'<rect x="{x0}" y="{y0}" width="{w}" height="{h}" fill="none" stroke="#444"/>',
-           f'<text x="{x0 + w / 2}" y="{y0 - 8}" text-anchor="middle" font-size="14">{title}</text>',
+    out = [f'<text x="{x0 + w / 2}" y="{y0 - 8}" text-anchor="middle" font-size="14">{title}</text>',
            f'<text x="{x0 + w / 2}" y="{y0 + h + 34}" text-anchor="middle" font-size="12">{xlabel}</text>',
-           f'<text x="{x0 - 42 - 8 * (digits - 4)}" y="{y0 + h / 2}" text-anchor="middle" font-size="12" '
-           f'transform="rotate(-90 {x0 - 42 - 8 * (digits - 4)} {y0 + h / 2})">{ylabel}</text>']
-    def tick(v, span):
-        return f"{0.0 if abs(v) < 1e-6 * span else v:.{digits}g}"
+           f'<text x="{x0 - 46}" y="{y0 + h / 2}" text-anchor="middle" font-size="12" '
+           f'transform="rotate(-90 {x0 - 46} {y0 + h / 2})">{ylabel}</text>']
 
-    for i in range(6):
-        xv = xr[0] + i * (xr[1] - xr[0]) / 5
-        yv = yr[0] + i * (yr[1] - yr[0]) / 5
+    def label(v, step):
+        v = 0.0 if abs(v) < 1e-9 * step else v
+        decimals = max(0, -math.floor(math.log10(step) + 1e-9))
+        if step * 10 ** decimals % 1 > 1e-6:
+            decimals += 1  # 2.5 x 10^k
+        return f"{v:.{decimals}f}"
+
+    def ticks(r, step):
+        n = round((r[1] - r[0]) / step)
+        return [r[0] + i * step for i in range(n + 1)]
+
+    for xv in ticks(xr, xs):
+        out.append(f'<line x1="{sx(xv):.1f}" y1="{y0}" x2="{sx(xv):.1f}" y2="{y0 + h}" stroke="#e4e4e4"/>')
         out.append(f'<text x="{sx(xv):.1f}" y="{y0 + h + 16}" text-anchor="middle" font-size="11">'
-                   f'{tick(xv, xr[1] - xr[0])}</text>')
+                   f'{label(xv, xs)}</text>')
+    for yv in ticks(yr, ys):
+        out.append(f'<line x1="{x0}" y1="{sy(yv):.1f}" x2="{x0 + w}" y2="{sy(yv):.1f}" stroke="#e4e4e4"/>')
         out.append(f'<text x="{x0 - 6}" y="{sy(yv) + 4:.1f}" text-anchor="end" font-size="11">'
-                   f'{tick(yv, yr[1] - yr[0])}</text>')
+                   f'{label(yv, ys)}</text>')
+    out.append(f'<rect x="{x0}" y="{y0}" width="{w}" height="{h}" fill="none" stroke="#444"/>')
     return out, sx, sy
 
 
@@ -178,8 +205,8 @@ def path_svg(rows):
     thrust = col(rows, "engine.thrust_axial_n")
     air = [k for k in range(len(rows)) if q[k] > 1e3 and thrust[k] > 0 and mach[k] > 0.05]
     m_max = max(12.0, math.ceil(max((mach[k] for k in air), default=10.0)))
-    parts = ['<svg xmlns="http://www.w3.org/2000/svg" width="1000" height="440" '
-             'font-family="sans-serif">', '<rect width="1000" height="440" fill="white"/>']
+    parts = ['<svg xmlns="http://www.w3.org/2000/svg" width="1500" height="440" '
+             'font-family="sans-serif">', '<rect width="1500" height="440" fill="white"/>']
     out, sx, sy = panel(70, 40, 380, 340, (0, m_max), (0, 60), "Mach", "altitude (km)",
                         "Path over lines of constant q")
     parts += out
@@ -196,11 +223,15 @@ def path_svg(rows):
                          f'font-size="10" fill="#666">{qk} kPa</text>')
     path = [(mach[k], alt[k] / 1e3) for k in range(len(rows)) if mach[k] <= m_max and alt[k] < 6e4]
     parts.append(polyline(path, sx, sy, "#c33", 2.0))
-    out, sx2, sy2 = panel(570, 40, 380, 340, (0, m_max), (0, 1000), "Mach",
-                          "Isp (s) red; augmentation x 100 blue", "Engine along the path (q > 1 kPa)")
-    parts += out
-    parts.append(polyline([(mach[k], min(isp[k], 1000)) for k in air], sx2, sy2, "#c33", 1.5))
-    parts.append(polyline([(mach[k], min(100 * aug[k], 1000)) for k in air], sx2, sy2, "#36c", 1.5))
+    for x0, ys, ylabel, title in [
+        (570, [isp[k] for k in air], "Isp (s)", "Isp along the path (q > 1 kPa)"),
+        (1070, [aug[k] for k in air], "thrust augmentation",
+         "Thrust over the rockets alone (q > 1 kPa)"),
+    ]:
+        lo, hi = (min(ys), max(ys)) if ys else (0.0, 1.0)
+        out, sx2, sy2 = panel(x0, 40, 380, 340, (0, m_max), (lo, hi), "Mach", ylabel, title)
+        parts += out
+        parts.append(polyline([(mach[k], y) for k, y in zip(air, ys)], sx2, sy2, "#c33", 1.5))
     parts.append("</svg>")
     return "\n".join(parts)
 
@@ -223,7 +254,8 @@ def climb_svg(rows):
         ("LOX left (t)", [x / 1e3 for x in col(rows, "vehicle_dynamics.lox_remaining_kg", 0.0)]),
         ("LH2 left (t)", [x / 1e3 for x in col(rows, "vehicle_dynamics.lh2_remaining_kg", 0.0)]),
         ("engine phase: 0 ejector, 1 ram, 2 scram, 3 rocket", col(rows, "engine.operating_phase", 3.0)),
-        ("guidance phase", col(rows, "guidance.phase")),
+        ("guidance phase: 0 roll, 1 rotation, 2 climb-out, 3 constant q, 4 pull-up, 5 PEG",
+         col(rows, "guidance.phase")),
     ]
     w, h, cols = 420, 170, 2
     n_rows = (len(series) + 1) // cols
@@ -235,10 +267,9 @@ def climb_svg(rows):
         x0 = 70 + (i % cols) * (w + 110)
         y0 = 50 + (i // cols) * (h + 70)
         seg = ys[: end + 1]
-        lo, hi = min(seg), max(seg)
-        if hi - lo < 1e-12:
-            lo, hi = lo - 1, hi + 1
-        out, sx, sy = panel(x0, y0, w, h, (0, t_end), (lo, hi), "time (s)", "", label)
+        phase = "phase" in label
+        out, sx, sy = panel(x0, y0, w, h, (0, t_end), (min(seg), max(seg)), "time (s)", "", label,
+                            ystep=1 if phase else None)
         parts += [o for o in out if "rotate" not in o]
         parts.append(polyline(list(zip(t[: end + 1], seg)), sx, sy, "#c33", 1.4))
     parts.append("</svg>")
