@@ -168,11 +168,6 @@ def panel(x0, y0, w, h, xr, yr, xlabel, ylabel, title, xstep=None, ystep=None):
     yr, ys = nice_range(*yr, ystep)
     sx = lambda x: x0 + (x - xr[0]) / (xr[1] - xr[0]) * w
     sy = lambda y: y0 + h - (y - yr[0]) / (yr[1] - yr[0]) * h
-    out = [f'<text x="{x0 + w / 2}" y="{y0 - 8}" text-anchor="middle" font-size="14">{title}</text>',
-           f'<text x="{x0 + w / 2}" y="{y0 + h + 34}" text-anchor="middle" font-size="12">{xlabel}</text>',
-           f'<text x="{x0 - 46}" y="{y0 + h / 2}" text-anchor="middle" font-size="12" '
-           f'transform="rotate(-90 {x0 - 46} {y0 + h / 2})">{ylabel}</text>']
-
     def label(v, step):
         v = 0.0 if abs(v) < 1e-9 * step else v
         decimals = max(0, -math.floor(math.log10(step) + 1e-9))
@@ -184,14 +179,20 @@ def panel(x0, y0, w, h, xr, yr, xlabel, ylabel, title, xstep=None, ystep=None):
         n = round((r[1] - r[0]) / step)
         return [r[0] + i * step for i in range(n + 1)]
 
+    ylabels = [(yv, label(yv, ys)) for yv in ticks(yr, ys)]
+    # The axis title clears the longest tick label (about 6.5 px a character at 11 px).
+    ly = x0 - 16 - 6.5 * max(len(t) for _, t in ylabels)
+    out = [f'<text x="{x0 + w / 2}" y="{y0 - 8}" text-anchor="middle" font-size="14">{title}</text>',
+           f'<text x="{x0 + w / 2}" y="{y0 + h + 34}" text-anchor="middle" font-size="12">{xlabel}</text>',
+           f'<text x="{ly:.1f}" y="{y0 + h / 2}" text-anchor="middle" font-size="12" '
+           f'transform="rotate(-90 {ly:.1f} {y0 + h / 2})">{ylabel}</text>']
     for xv in ticks(xr, xs):
         out.append(f'<line x1="{sx(xv):.1f}" y1="{y0}" x2="{sx(xv):.1f}" y2="{y0 + h}" stroke="#e4e4e4"/>')
         out.append(f'<text x="{sx(xv):.1f}" y="{y0 + h + 16}" text-anchor="middle" font-size="11">'
                    f'{label(xv, xs)}</text>')
-    for yv in ticks(yr, ys):
+    for yv, text in ylabels:
         out.append(f'<line x1="{x0}" y1="{sy(yv):.1f}" x2="{x0 + w}" y2="{sy(yv):.1f}" stroke="#e4e4e4"/>')
-        out.append(f'<text x="{x0 - 6}" y="{sy(yv) + 4:.1f}" text-anchor="end" font-size="11">'
-                   f'{label(yv, ys)}</text>')
+        out.append(f'<text x="{x0 - 6}" y="{sy(yv) + 4:.1f}" text-anchor="end" font-size="11">{text}</text>')
     out.append(f'<rect x="{x0}" y="{y0}" width="{w}" height="{h}" fill="none" stroke="#444"/>')
     return out, sx, sy
 

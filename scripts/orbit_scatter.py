@@ -12,7 +12,7 @@ Standard library only.
 import csv
 import sys
 
-from ascent_summary import panel  # the scripts' one SVG panel (this file's directory is on sys.path)
+from ascent_summary import nice_range, panel  # the scripts' one SVG panel (this file's directory is on sys.path)
 
 # The lowest altitude under J2 is the periapsis the guidance targets (issue 11); the
 # osculating one is the fallback for summaries that lack it.
@@ -50,8 +50,11 @@ def main():
     xlabel = f'{"lowest altitude under J2" if pe_col == PE_J2 else "periapsis altitude"} (km)'
     for v, ((x0, x1, y0, y1), label) in enumerate(views):
         out, fx, fy = panel(v * (w + 2 * m) + m, m, w, h, (x0, x1), (y0, y1), xlabel,
-                            "apoapsis altitude (km)", label, digits=6)
-        # Points and the box beyond a view's ranges sit on its edge.
+                            "apoapsis altitude (km)", label)
+        # Points and the box beyond a view's axes (its ranges widened to whole ticks, as the
+        # panel draws them) sit on its edge.
+        (x0, x1), _ = nice_range(x0, x1)
+        (y0, y1), _ = nice_range(y0, y1)
         sx = lambda x, x0=x0, x1=x1, fx=fx: fx(min(max(x, x0), x1))
         sy = lambda y, y0=y0, y1=y1, fy=fy: fy(min(max(y, y0), y1))
         s += out
