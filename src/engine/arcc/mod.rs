@@ -349,11 +349,8 @@ impl ArccEngine {
             nozzle_separated: false,
             specific_thrust_air_n_s_kg: thrust / air,
             propulsive_efficiency: if v0 > 0.0 { v0 * (vj - v0) / heat } else { 0.0 },
-            thermal_efficiency: if v0 > 0.0 {
-                0.5 * (vj * vj - v0 * v0) / heat
-            } else {
-                0.0
-            },
+            // Eq. 2.4.1.51 holds at rest too (V0 = 0: the jet's kinetic energy over the heat).
+            thermal_efficiency: 0.5 * (vj * vj - v0 * v0) / heat,
             jet_efficiency: if v0 > 0.0 { 2.0 / (vj / v0 + 1.0) } else { 0.0 },
             strut_drag_n: c.duct.strut_drag_n,
             wall_friction_n: c.duct.friction_n,

@@ -92,7 +92,8 @@ pub struct ArccOutputs {
     pub specific_thrust_air_n_s_kg: f64,
     /// Overall propulsive efficiency ηp, eq. 2.4.1.49 (0 at rest).
     pub propulsive_efficiency: f64,
-    /// Thermal efficiency ηth, eq. 2.4.1.51 (0 at rest).
+    /// Thermal efficiency ηth, eq. 2.4.1.51: the jet's kinetic energy gained per unit air over
+    /// the heat of its hydrogen (the effective jet speed Vj = F/ṁ_air + V0; at rest too).
     pub thermal_efficiency: f64,
     /// Jet (mechanical) efficiency ηj, eq. 2.4.1.52 (0 at rest).
     pub jet_efficiency: f64,
