@@ -107,8 +107,9 @@ fn val_sea_level_static_ejector_augments_thrust() {
 }
 
 /// Random states of the envelope (M 0–25, 0–150 km, throttle 0–1, α −10…+20°, O/F 3–8): every
-/// output finite, or a named error. Counts of each phase are printed (10 000 states, about 12 s:
-/// ejector 294, ram 141, scram 1225, rocket 8340, named errors 0).
+/// output finite, or a named error. Counts of each phase are printed (10 000 states, about 2 s
+/// in release: ejector 95, ram 210 (most of them the ejector's closure reported as the ram
+/// with its inlet unstarted), scram 1358, rocket 8337, named errors 0; one dual-mode exit).
 #[test]
 fn prop_envelope_gives_finite_outputs_or_a_named_error() {
     let engine = ArccEngine::new(ArccParams::DEFAULT).unwrap();
@@ -142,9 +143,6 @@ fn prop_envelope_gives_finite_outputs_or_a_named_error() {
                     }
                 }
                 counts[o.operating_phase as usize] += 1;
-                if o.operating_phase == OperatingPhase::Ram {
-                    eprintln!("RAMSTATE {:?} {:?} {x:?}", o.constraint, o.thrust_axial_n);
-                }
                 // A subsonic exit leaves the duct at p∞; a jet still above p∞ at the duct's
                 // end must expand on the ramp. The two exceptions are the dual-mode states the
                 // 1-D model does not resolve (a shock inside the burner): the ram's normal-shock
