@@ -34,7 +34,7 @@ pub struct Cli {
 /// The commands of `arcc`.
 #[derive(Debug, Subcommand)]
 pub enum Command {
-    /// Build the FMU crates in release and write target/fmu/<id>.fmu.
+    /// Build the FMU crates in release and write target/fmu/ID.fmu (ID the model identifier).
     Package(package::Args),
     /// Aerodynamic coefficients and forces of the default vehicle at one flight condition.
     Aero(aero::Args),
