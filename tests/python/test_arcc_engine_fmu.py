@@ -1,11 +1,14 @@
-"""The arcc_engine FMU simulated standalone in fmpy: it gives what the core gives (through the
-`arcc engine` calculator, the same core without FMI), drops in for rocket_engine by name, and
-refuses an input outside its range with a message."""
+"""The arcc_engine FMU in fmpy: it gives what the core gives (through the `arcc engine`
+calculator, the same core without FMI; to the last bit from a cold start, to 1e-8 simulated
+from its start values), drops in for rocket_engine by name, and refuses an input outside its
+range with a message."""
 import json
 
 import fmpy
 import numpy as np
 import pytest
+from fmpy import extract, read_model_description
+from fmpy.fmi2 import FMU2Slave
 
 from conftest import fmu_path
 from master_support import run_arcc
@@ -36,6 +39,54 @@ def test_prop_fmu_matches_the_core(mach, altitude_m):
     # differ at that level: 1.2e-9 measured at M 3.
     for name in ["thrust_axial_n", "air_flow_kg_s", "specific_impulse_s"]:
         np.testing.assert_allclose(r[name][-1], c[name], rtol=1e-8, err_msg=name)
+
+
+# The FMU's station outputs and the calculator's station table (stations 1, 2 rocket exit,
+# 3 air, 4, 5 and e of its eight rows).
+STATIONS = {"1": 0, "2": 2, "3": 3, "4": 5, "5": 6, "e": 7}
+
+
+@pytest.mark.parametrize("mach,altitude_m,throttle,of",
+                         [(0.0, 0.0, 1.0, 6.0), (0.8, 2000.0, 0.6, 5.0), (3.0, 17700.0, 1.0, 6.0),
+                          (6.0, 27000.0, 0.8, 5.0), (10.0, 34000.0, 1.0, 6.0)])
+def test_prop_fmu_matches_the_core_exactly_from_a_cold_start(mach, altitude_m, throttle, of):
+    """Inputs set in initialization mode: the FMU's first evaluation, at fmi2ExitInitialization-
+    Mode, starts cold as the calculator's does, so the two are the same computation: 1e-12
+    relative (measured: equal to the last bit; JSON carries doubles exactly)."""
+    c = core(mach, altitude_m, throttle, of)
+    path = str(fmu_path("arcc_engine"))
+    md = read_model_description(path)
+    vrs = {v.name: v.valueReference for v in md.modelVariables}
+    fmu = FMU2Slave(guid=md.guid, unzipDirectory=extract(path),
+                    modelIdentifier=md.coSimulation.modelIdentifier, instanceName="cold")
+    fmu.instantiate()
+    try:
+        fmu.setupExperiment(startTime=0.0)
+        fmu.enterInitializationMode()
+        x = c["inputs"]
+        names = ["mach", "ambient_pressure_pa", "ambient_temperature_k", "alpha_rad", "throttle",
+                 "mixture_ratio", "duct_equivalence_ratio"]
+        fmu.setReal([vrs[n] for n in names], [x[n] for n in names])
+        fmu.exitInitializationMode()
+        pairs = [(n, c[n]) for n in ["thrust_axial_n", "thrust_normal_n", "thrust_moment_nm",
+                                     "propellant_flow_kg_s", "lox_flow_kg_s", "lh2_flow_kg_s",
+                                     "air_flow_kg_s", "specific_impulse_s", "thrust_augmentation",
+                                     "chamber_pressure_pa", "nozzle_exit_mach"]]
+        for st, row in STATIONS.items():
+            s = c["stations"][row]
+            pairs += [(f"station_{st}_pressure_pa", s["p_pa"]),
+                      (f"station_{st}_temperature_k", s["t_k"]), (f"station_{st}_mach", s["mach"])]
+        got = fmu.getReal([vrs[n] for n, _ in pairs])
+        worst = 0.0
+        for (name, want), value in zip(pairs, got):
+            worst = max(worst, abs(value - want) / max(abs(want), 1e-300))
+            assert value == pytest.approx(want, rel=1e-12, abs=1e-300), name
+        phases = {"Ejector": 0, "Ram": 1, "Scram": 2, "Rocket": 3}
+        assert fmu.getInteger([vrs["operating_phase"]])[0] == phases[c["operating_phase"]]
+        print(f"M {mach}: largest relative difference {worst:.1e} over {len(pairs)} outputs")
+    finally:
+        fmu.terminate()
+        fmu.freeInstance()
 
 
 def test_prop_empty_tanks_give_nothing():
