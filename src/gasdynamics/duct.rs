@@ -35,12 +35,15 @@
 //! }
 //! ```
 
+mod sonic;
+
 use super::dopri::{self, Vector, N};
 use super::error::GasdynError;
 use super::influence::{Drivers, InfluenceCoefficients};
 use crate::constants::R_UNIVERSAL_J_MOL_K;
-use crate::numerics::{brent, RootError};
+use crate::numerics::RootError;
 use serde::Serialize;
+use sonic::{sonic_approach, Approach};
 
 /// Width of the band `|1 − M²| <` this in which the approach to M = 1 is integrated in M², where
 /// x(M²) and the logarithms are smooth: 0.3 halves the rate evaluations to choking against 0.05
@@ -328,78 +331,4 @@ pub fn integrate_duct(
         }
     }
     Ok(DuctEnd::Exit(frame.state(x_end_m, &y)))
-}
-
-/// How an approach to M = 1 in u = M² ended.
-enum Approach {
-    /// The flow choked, or the duct ended on the way.
-    End(DuctEnd),
-    /// The drivers stopped pushing M toward 1 at this `(x, ln(M², p, …))`: continue in x.
-    TurnedAway(f64, Vector),
-}
-
-/// The approach to M = 1 in u = M² from `(x, y)`.
-fn sonic_approach(
-    model: &mut impl DuctModel,
-    frame: &Frame,
-    x: f64,
-    y: &Vector,
-    x_end_m: f64,
-    length: f64,
-    rel_tol: f64,
-) -> Result<Approach, GasdynError> {
-    let mut u = y[0].exp();
-    let mut z = *y;
-    z[0] = x;
-    let to_state = |u: f64, z: &Vector| frame.state_u(u, z);
-    let mut scale = [1.0; N];
-    scale[0] = length.max(f64::MIN_POSITIVE);
-    let back = |u: f64, z: &Vector| {
-        let mut w = *z;
-        w[0] = u.ln();
-        Approach::TurnedAway(z[0], w)
-    };
-    let Some(mut k1) = rates_u(model, frame, u, &z) else {
-        return Ok(back(u, &z));
-    };
-    let mut h = 0.25 * (1.0 - u);
-    for _ in 0..MAX_STEPS {
-        let mut f = |t: f64, v: &Vector| rates_u(model, frame, t, v);
-        let remaining = 1.0 - u;
-        let landing = h.abs() >= remaining.abs();
-        let h_try = if landing { remaining } else { h };
-        if h_try.abs() < MIN_STEP_FRACTION * remaining.abs().max(f64::EPSILON) {
-            return Ok(back(u, &z));
-        }
-        let Some(s) = dopri::step(&mut f, u, &z, &k1, h_try) else {
-            h = 0.5 * h_try;
-            continue;
-        };
-        let err = error_norm(&s.error, &scale, rel_tol);
-        if err > 1.0 {
-            h = next_step(h_try, err);
-            continue;
-        }
-        if s.y[0] > x_end_m {
-            // The duct ends inside this step: the partial step that reaches x_end.
-            let mut g = |hh: f64| {
-                dopri::step(&mut f, u, &z, &k1, hh).map_or(f64::NAN, |p| p.y[0] - x_end_m)
-            };
-            let root = brent(&mut g, 0.0, h_try, 1e-15 * h_try.abs(), 200)?;
-            let last = dopri::step(&mut f, u, &z, &k1, root.x).ok_or(too_many(x))?;
-            let mut end = last.y;
-            end[0] = x_end_m;
-            return Ok(Approach::End(DuctEnd::Exit(to_state(u + root.x, &end))));
-        }
-        if landing {
-            let state = to_state(1.0, &s.y);
-            return Ok(Approach::End(DuctEnd::Choked { x_m: s.y[0], state }));
-        }
-        u += h_try;
-        z = s.y;
-        model.accepted(&to_state(u, &z));
-        k1 = s.rate;
-        h = next_step(h_try, err);
-    }
-    Err(too_many(x))
 }

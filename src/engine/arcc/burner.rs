@@ -231,7 +231,9 @@ impl DuctModel for Burner<'_> {
         let re = reynolds_number(rho, v, run, t).max(1e3);
         let smooth = cf_compressible(re, s.mach, t, p.wall_temperature_k);
         let rough = if p.wall_roughness_m > 0.0 {
-            (2.87 + 1.58 * (run / p.wall_roughness_m).max(10.0).log10()).powf(-2.5)
+            // Schlichting's fully rough wall, c_f = w^−2.5, as 1/(w² √w) (a third of powf's cost).
+            let w = 2.87 + 1.58 * (run / p.wall_roughness_m).max(10.0).log10();
+            1.0 / (w * w * w.sqrt())
         } else {
             0.0
         };
