@@ -2,8 +2,11 @@
 //! q = 50 kPa (medians in docs/benchmarks.md).
 //!
 //! - `cold`: a fresh warm state each call (no previous phase, no equilibrium to start from);
-//! - `warm`: the state of the previous macro step (Mach 0.001 lower, as a 0.02 s step of a
-//!   vehicle accelerating at 5 g is in Mach) carried in, as the FMU does.
+//! - `warm`: the state the FMU carries in after two macro steps (Mach 0.002 and 0.001 lower,
+//!   a 0.02 s step of a vehicle accelerating at 5 g being 0.001 in Mach): the previous
+//!   unknowns, slopes and equilibria, and the extrapolation of the last two unknowns. Until
+//!   2026-12-15 it was the state after one step, without the extrapolation, which a running
+//!   FMU has from its third step on.
 //!
 //! Run: `cargo bench --bench engine -- --warm-up-time 1 --measurement-time 3`
 
@@ -42,11 +45,13 @@ fn benches(c: &mut Criterion) {
             })
         });
         let mut previous = Warm::default();
-        let before = ArccInputs {
-            mach: (x.mach - 0.001).max(0.0),
-            ..x
-        };
-        engine.evaluate(&before, &mut previous).unwrap();
+        for dm in [0.002, 0.001] {
+            let before = ArccInputs {
+                mach: (x.mach - dm).max(0.0),
+                ..x
+            };
+            engine.evaluate(&before, &mut previous).unwrap();
+        }
         c.bench_function(&format!("engine/{name}/warm"), |b| {
             b.iter(|| {
                 let mut w = previous.clone();

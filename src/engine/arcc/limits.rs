@@ -17,6 +17,9 @@ pub struct FuelLimit {
     pub scale: f64,
     /// The margin's slope, when two tried points were near enough the root to give it.
     pub slope: Option<f64>,
+    /// The limit of the call before, when that one was at its limit too: with `scale`, the
+    /// linear extrapolation the next search starts from ([`Hint::from_history`]).
+    pub before: Option<f64>,
 }
 
 /// The largest duct-fuel scale in [0, 1] at which `run` does not choke the burner, and its
@@ -40,10 +43,14 @@ pub(super) fn most_fuel_unchoked(
         tried.record(scale, choke_margin(&duct), duct.ok())
     };
     let tol = 1e-9;
-    let hint = last.map(|l| Hint {
-        guess: l.scale,
-        step: 0.1 * l.scale.max(1e-3),
-        slope: l.slope,
+    let hint = last.map(|l| match l.before {
+        // Extrapolated, where the limit moves smoothly (by under 1 % a call).
+        Some(_) => Hint::from_history(l.scale, l.before, l.slope),
+        None => Hint {
+            guess: l.scale,
+            step: 0.1 * l.scale.max(1e-3),
+            slope: l.slope,
+        },
     });
     let root = match near_root(&mut residual, hint, 0.0, 1.0, tol) {
         Some(x) => x,
@@ -60,8 +67,16 @@ pub(super) fn most_fuel_unchoked(
         }
     };
     // The unchoked side of the root.
-    let slope = tried.slope_at(root, 10.0 * tol);
-    let limit = |scale| FuelLimit { scale, slope };
+    // A root taken at its first point gives no new slope: the previous limit's still holds.
+    let slope = tried
+        .slope_at(root, 10.0 * tol)
+        .or(last.and_then(|l| l.slope));
+    let before = last.map(|l| l.scale);
+    let limit = |scale| FuelLimit {
+        scale,
+        slope,
+        before,
+    };
     if let Some(d) = tried.solution_at(root) {
         return Ok(Some((limit(root), d)));
     }

@@ -275,9 +275,15 @@ impl ArccEngine {
         } else {
             None
         };
+        // A root taken at its first point gives no new slope: the previous one (same phase)
+        // still starts the next call's Newton step.
+        warm.slope = match c.slope {
+            Some(m) => Some(m),
+            None if warm.phase == Some(c.phase) => warm.slope,
+            None => None,
+        };
         warm.phase = Some(c.phase);
         warm.unknown = Some(c.unknown);
-        warm.slope = c.slope;
         let choked = c.duct.margin < 1e-6
             || c.duct.mixed_branch == gas::Branch::Supersonic
             || c.duct.burned_5.mach() >= 1.0;
