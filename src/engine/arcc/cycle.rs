@@ -193,6 +193,17 @@ pub fn ram(
     let x = match near_root(&mut residual, hint, 0.0, 1.0, tol) {
         Some(x) => x,
         None => {
+            // The margin falls as duct fuel is added (more heat and more mass into the
+            // constant-area burner, up to the asked equivalence ratio of at most 1), so a
+            // burner that chokes without duct fuel rules the started ram out in one solution,
+            // the common case (the rockets' own hydrogen chokes it: the inlet unstarts).
+            let fuel_asked = d.duct_fuel_kg_s(air, 1.0) > 0.0;
+            if fuel_asked {
+                let r_none = residual(0.0);
+                if r_none.is_nan() || r_none < 0.0 {
+                    return Ok(None); // the inlet unstarts
+                }
+            }
             let r_full = residual(1.0);
             if r_full.is_nan() {
                 return Ok(None);
@@ -202,13 +213,9 @@ pub fn ram(
                 let duct = tried.solution_at(1.0).map_or_else(|| run(1.0, warm), Ok)?;
                 return Ok(closed(duct, EjectorConstraint::NormalShock, 1.0, None));
             }
-            if d.duct_fuel_kg_s(air, 1.0) <= 0.0 {
+            if !fuel_asked {
                 // No duct fuel to cut back (the rockets' exhaust brings more hydrogen than the
-                // asked equivalence ratio needs): the burner chokes without it too.
-                return Ok(None); // the inlet unstarts
-            }
-            let r_none = residual(0.0);
-            if r_none.is_nan() || r_none < 0.0 {
+                // asked equivalence ratio needs): the burner chokes on it.
                 return Ok(None); // the inlet unstarts
             }
             crate::numerics::brent(&mut residual, 0.0, 1.0, tol, MAX_ITER)?.x
