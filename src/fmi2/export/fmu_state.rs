@@ -3,10 +3,9 @@
 
 use super::{bad_args, slice, with};
 use crate::fmi2::ffi::*;
-use crate::fmi2::instance::{Core, Instance};
+use crate::fmi2::instance::Instance;
 use crate::fmi2::model::Model;
 use crate::fmi2::state_machine::Call;
-use std::ffi::c_char;
 
 /// fmi2GetFMUstate.
 pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
@@ -14,15 +13,8 @@ pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate
         if state.is_null() {
             return Err(bad_args("FMUstate"));
         }
-        if !(*state).is_null() {
-            // The host passes a previous state back to be overwritten: one of ours only,
-            // overwritten in place.
-            Core::<M>::from_host(*state as *const u8)?;
-            i.save_into(&mut *(*state as *mut Core<M>));
-            return Ok(fmi2OK);
-        }
-        let saved = i.save();
-        *state = Box::into_raw(saved) as fmi2FMUstate;
+        // A state the host passes back is overwritten in place.
+        i.save_to_host(&mut *state)?;
         Ok(fmi2OK)
     })
 }
@@ -33,7 +25,7 @@ pub unsafe fn set_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate) -> 
         if state.is_null() {
             return Err(bad_args("FMUstate"));
         }
-        i.restore(Core::<M>::from_host(state as *const u8)?);
+        i.restore_from_host(state)?;
         Ok(fmi2OK)
     })
 }
@@ -41,10 +33,8 @@ pub unsafe fn set_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate) -> 
 /// fmi2FreeFMUstate.
 pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
     with::<M>(c, Call::FmuState, |_| {
-        if !state.is_null() && !(*state).is_null() {
-            Core::<M>::from_host(*state as *const u8)?;
-            drop(Box::from_raw(*state as *mut Core<M>));
-            *state = std::ptr::null_mut();
+        if !state.is_null() {
+            Instance::<M>::free_host_state(&mut *state)?;
         }
         Ok(fmi2OK)
     })
@@ -60,7 +50,7 @@ pub unsafe fn serialized_size<M: Model>(
         if state.is_null() || size.is_null() {
             return Err(bad_args("FMUstate or size"));
         }
-        *size = Instance::<M>::serialize(Core::<M>::from_host(state as *const u8)?)?.len();
+        *size = Instance::<M>::serialize_host_state(state)?.len();
         Ok(fmi2OK)
     })
 }
@@ -76,17 +66,7 @@ pub unsafe fn serialize<M: Model>(
         if state.is_null() || out.is_null() {
             return Err(bad_args("FMUstate or buffer"));
         }
-        let bytes = Instance::<M>::serialize(Core::<M>::from_host(state as *const u8)?)?;
-        if bytes.len() > size {
-            return Err((
-                fmi2Error,
-                format!(
-                    "buffer of {size} bytes is smaller than the {} needed",
-                    bytes.len()
-                ),
-            ));
-        }
-        std::ptr::copy_nonoverlapping(bytes.as_ptr() as *const c_char, out, bytes.len());
+        Instance::<M>::serialize_to_host(state, out as *mut u8, size)?;
         Ok(fmi2OK)
     })
 }
@@ -103,8 +83,7 @@ pub unsafe fn deserialize<M: Model>(
         if state.is_null() {
             return Err(bad_args("FMUstate"));
         }
-        let core = Instance::<M>::deserialize(bytes)?;
-        *state = Box::into_raw(Box::new(core)) as fmi2FMUstate;
+        *state = Instance::<M>::deserialize_for_host(bytes)?;
         Ok(fmi2OK)
     })
 }

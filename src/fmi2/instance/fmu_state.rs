@@ -12,6 +12,7 @@
 
 use super::{err, Core, Failure, Instance};
 use crate::fmi2::model::Model;
+use std::ffi::c_void;
 
 /// The tag of model `M`'s saved states: FNV-1a (64 bit) of the GUID, computed at compile
 /// time. Two models of ours differ in GUID, so in tag.
@@ -108,5 +109,82 @@ impl<M: Model> Instance<M> {
             ));
         }
         Ok(core)
+    }
+}
+
+/// The states behind the host's pointers: the bodies of the FMI 2.0 and FMI 3.0 state
+/// functions (`fmi2::export::fmu_state`, `fmi3::fmu_state`), which keep their own null checks
+/// and argument names. A pointer the host passes back is one of ours or refused
+/// ([`Core::from_host`]).
+impl<M: Model> Instance<M> {
+    /// fmi2GetFMUstate / fmi3GetFMUState: into `*slot`, a state of ours the host passes back
+    /// overwritten in place ([`Self::save_into`]), else a new one.
+    ///
+    /// # Safety
+    /// `*slot` is null or a state pointer from the host ([`Core::from_host`]).
+    pub unsafe fn save_to_host(&self, slot: &mut *mut c_void) -> Result<(), Failure> {
+        if slot.is_null() {
+            *slot = Box::into_raw(self.save()) as *mut c_void;
+        } else {
+            Core::<M>::from_host(*slot as *const u8)?;
+            self.save_into(&mut *(*slot as *mut Core<M>));
+        }
+        Ok(())
+    }
+
+    /// fmi2SetFMUstate / fmi3SetFMUState.
+    ///
+    /// # Safety
+    /// `state` is a non-null state pointer from the host.
+    pub unsafe fn restore_from_host(&mut self, state: *const c_void) -> Result<(), Failure> {
+        self.restore(Core::<M>::from_host(state as *const u8)?);
+        Ok(())
+    }
+
+    /// fmi2FreeFMUstate / fmi3FreeFMUState: frees the state in `*slot` (none if it is null)
+    /// and empties the slot.
+    ///
+    /// # Safety
+    /// `*slot` is null or a state pointer from the host.
+    pub unsafe fn free_host_state(slot: &mut *mut c_void) -> Result<(), Failure> {
+        if !slot.is_null() {
+            Core::<M>::from_host(*slot as *const u8)?;
+            drop(Box::from_raw(*slot as *mut Core<M>));
+            *slot = std::ptr::null_mut();
+        }
+        Ok(())
+    }
+
+    /// The serialized form of the host's state ([`Self::serialize`]).
+    ///
+    /// # Safety
+    /// `state` is a non-null state pointer from the host.
+    pub unsafe fn serialize_host_state(state: *const c_void) -> Result<Vec<u8>, Failure> {
+        Self::serialize(Core::<M>::from_host(state as *const u8)?)
+    }
+
+    /// The host's state serialized into its buffer `out` of `size` bytes.
+    ///
+    /// # Safety
+    /// `state` is a non-null state pointer from the host, `out` points to `size` writable bytes.
+    pub unsafe fn serialize_to_host(
+        state: *const c_void,
+        out: *mut u8,
+        size: usize,
+    ) -> Result<(), Failure> {
+        let bytes = Self::serialize_host_state(state)?;
+        if bytes.len() > size {
+            return Err(err(format!(
+                "buffer of {size} bytes is smaller than the {} needed",
+                bytes.len()
+            )));
+        }
+        std::ptr::copy_nonoverlapping(bytes.as_ptr(), out, bytes.len());
+        Ok(())
+    }
+
+    /// fmi2DeSerializeFMUstate / fmi3DeserializeFMUState: a new state for the host.
+    pub fn deserialize_for_host(bytes: &[u8]) -> Result<*mut c_void, Failure> {
+        Ok(Box::into_raw(Box::new(Self::deserialize(bytes)?)) as *mut c_void)
     }
 }
