@@ -30,6 +30,20 @@ pub fn cf_incompressible(reynolds: f64) -> f64 {
     0.455 / re.log10().powf(2.58)
 }
 
+/// Mean skin-friction coefficient of a fully rough flat plate of length `length_m` and sand
+/// roughness `roughness_m` (Schlichting, *Boundary-Layer Theory*, 7th ed., eq. 21.29:
+/// `Cf = (2.87 + 1.58 log10(L/k))^−2.5`, with L/k at least 10); 0 for a smooth wall
+/// (`roughness_m ≤ 0`). The power is taken as `1/(w² √w)`, a third of `powf`'s cost on the
+/// burner's march, where it is evaluated at every rate.
+#[inline]
+pub fn cf_fully_rough(length_m: f64, roughness_m: f64) -> f64 {
+    if roughness_m <= 0.0 {
+        return 0.0;
+    }
+    let w = 2.87 + 1.58 * (length_m / roughness_m).max(10.0).log10();
+    1.0 / (w * w * w.sqrt())
+}
+
 /// Adiabatic-wall temperature (K) of a turbulent boundary layer at edge temperature
 /// `edge_temperature_k` and Mach `mach`.
 #[inline]
@@ -93,6 +107,21 @@ pub fn reynolds_number(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Schlichting's eq. 21.29 as written, w^−2.5 by `powf`, at L/k of 10 (the floor) to 1e7;
+    /// 4 ulp: the two forms round differently.
+    #[test]
+    fn fully_rough_is_schlichting_eq_21_29() {
+        for (l, k) in [(1.0_f64, 0.2_f64), (1.0, 0.1), (3.0, 1e-4), (10.0, 1e-6)] {
+            let w: f64 = 2.87 + 1.58 * f64::log10((l / k).max(10.0));
+            let cf = cf_fully_rough(l, k);
+            assert!(
+                (cf - w.powf(-2.5)).abs() <= 4.0 * f64::EPSILON * cf,
+                "{l} {k}"
+            );
+        }
+        assert_eq!(cf_fully_rough(1.0, 0.0), 0.0);
+    }
 
     #[test]
     fn compressibility_lowers_cf() {

@@ -41,7 +41,7 @@
 
 use super::gas::{Flow, Gas};
 use super::{ArccError, ArccParams};
-use crate::aero::friction::{cf_compressible, reynolds_number};
+use crate::aero::friction::{cf_compressible, cf_fully_rough, reynolds_number};
 use crate::constants::R_UNIVERSAL_J_MOL_K;
 use crate::gasdynamics::duct::{integrate_duct, DuctEnd, DuctModel, DuctState};
 use crate::gasdynamics::Drivers;
@@ -230,13 +230,7 @@ impl DuctModel for Burner<'_> {
         let run = p.mixing_length_m + s.x_m;
         let re = reynolds_number(rho, v, run, t).max(1e3);
         let smooth = cf_compressible(re, s.mach, t, p.wall_temperature_k);
-        let rough = if p.wall_roughness_m > 0.0 {
-            // Schlichting's fully rough wall, c_f = w^−2.5, as 1/(w² √w) (a third of powf's cost).
-            let w = 2.87 + 1.58 * (run / p.wall_roughness_m).max(10.0).log10();
-            1.0 / (w * w * w.sqrt())
-        } else {
-            0.0
-        };
+        let rough = cf_fully_rough(run, p.wall_roughness_m);
         let cf0 = if self.wall { smooth.max(rough) } else { 0.0 };
         let st0 = 0.5 * cf0 * self.pr_m23;
         let t_aw = t + self.recovery * v * v / (2.0 * cp);

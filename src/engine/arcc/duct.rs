@@ -25,7 +25,7 @@ use super::control_volume::{equilibrium_exit, equilibrium_warm_or_cold, frozen_e
 use super::gas::{at_area, Branch, Flow, Gas};
 use super::primary::PrimaryState;
 use super::{ArccError, ArccParams};
-use crate::aero::friction::{cf_compressible, reynolds_number};
+use crate::aero::friction::{cf_compressible, cf_fully_rough, reynolds_number};
 use crate::thermo::ElementBudget;
 
 /// The station named by the [`ArccError::Choked`] of the air at the Fabri limit.
@@ -204,12 +204,7 @@ fn cf(p: &ArccParams, f: &Flow, length_m: f64) -> f64 {
     let props = f.props();
     let re = reynolds_number(props.density_kg_m3, f.v_m_s, length_m, f.t_k).max(1e3);
     let smooth = cf_compressible(re, f.mach(), f.t_k, p.wall_temperature_k);
-    let rough = if p.wall_roughness_m > 0.0 {
-        (2.87 + 1.58 * (length_m / p.wall_roughness_m).max(10.0).log10()).powf(-2.5)
-    } else {
-        0.0
-    };
-    smooth.max(rough)
+    smooth.max(cf_fully_rough(length_m, p.wall_roughness_m))
 }
 
 /// The friction force of a duct segment (N).
