@@ -207,3 +207,22 @@ pub fn read_csv(path: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
         .collect();
     (names, rows)
 }
+
+/// Loads `ssd` and runs it with `opts` into a table in memory.
+pub fn run_table(
+    ssd: &Path,
+    opts: &arcc::master::Options,
+) -> (arcc::master::results::Summary, arcc::master::results::Table) {
+    let w = arcc::master::Wiring::load(ssd, &[]).unwrap();
+    let mut t = arcc::master::results::Table::default();
+    let s = arcc::master::run(&w, opts, &mut t).unwrap();
+    (s, t)
+}
+
+/// The index of column `name` in `t`.
+pub fn col(t: &arcc::master::results::Table, name: &str) -> usize {
+    t.names
+        .iter()
+        .position(|n| n == name)
+        .unwrap_or_else(|| panic!("no column {name} in {:?}", t.names))
+}
