@@ -160,10 +160,11 @@ def nice_range(lo, hi, step=None):
     return (math.floor(lo / step + 1e-9) * step, math.ceil(hi / step - 1e-9) * step), step
 
 
-def panel(x0, y0, w, h, xr, yr, xlabel, ylabel, title, xstep=None, ystep=None):
+def panel(x0, y0, w, h, xr, yr, xlabel, ylabel, title, xstep=None, ystep=None, ynames=None):
     """A framed panel at (x0, y0), w x h px, over ranges xr and yr widened to whole ticks
     (`nice_range`): its SVG elements (frame, light grid at the ticks, title, axis labels) and
-    the two scale functions from data to px."""
+    the two scale functions from data to px. `ynames` names the y ticks of a panel of states
+    (tick k is ynames[k] where there is one)."""
     xr, xs = nice_range(*xr, xstep)
     yr, ys = nice_range(*yr, ystep)
     sx = lambda x: x0 + (x - xr[0]) / (xr[1] - xr[0]) * w
@@ -179,7 +180,13 @@ def panel(x0, y0, w, h, xr, yr, xlabel, ylabel, title, xstep=None, ystep=None):
         n = round((r[1] - r[0]) / step)
         return [r[0] + i * step for i in range(n + 1)]
 
-    ylabels = [(yv, label(yv, ys)) for yv in ticks(yr, ys)]
+    def ytext(yv):
+        k = round(yv)
+        if ynames is not None and abs(yv - k) < 1e-9 and 0 <= k < len(ynames):
+            return ynames[k]
+        return label(yv, ys)
+
+    ylabels = [(yv, ytext(yv)) for yv in ticks(yr, ys)]
     # The axis title clears the longest tick label (about 6.5 px a character at 11 px).
     ly = x0 - 16 - 6.5 * max(len(t) for _, t in ylabels)
     out = [f'<text x="{x0 + w / 2}" y="{y0 - 8}" text-anchor="middle" font-size="14">{title}</text>',
@@ -237,6 +244,15 @@ def path_svg(rows):
     return "\n".join(parts)
 
 
+#: The states of the phase panels, by their numbers: the engine's `operating_phase`
+#: (docs/engine.md) and the guidance's `phase` (src/guidance/io.rs).
+PHASE_NAMES = {
+    "engine phase": ["ejector", "ram", "scram", "rocket"],
+    "guidance phase": ["roll", "rotation", "climb-out", "constant q", "pull-up", "PEG", "coast",
+                       "insertion", "done"],
+}
+
+
 def climb_svg(rows):
     """The powered flight in air (until q stays below 1 kPa, plus a tenth), against time:
     altitude, Mach, q, Isp, thrust and augmentation, both tanks, and the two phases."""
@@ -254,23 +270,22 @@ def climb_svg(rows):
         ("thrust augmentation", col(rows, "engine.thrust_augmentation", 0.0)),
         ("LOX left (t)", [x / 1e3 for x in col(rows, "vehicle_dynamics.lox_remaining_kg", 0.0)]),
         ("LH2 left (t)", [x / 1e3 for x in col(rows, "vehicle_dynamics.lh2_remaining_kg", 0.0)]),
-        ("engine phase: 0 ejector, 1 ram, 2 scram, 3 rocket", col(rows, "engine.operating_phase", 3.0)),
-        ("guidance phase: 0 roll, 1 rotation, 2 climb-out, 3 constant q, 4 pull-up, 5 PEG",
-         col(rows, "guidance.phase")),
+        ("engine phase", col(rows, "engine.operating_phase", 3.0)),
+        ("guidance phase", col(rows, "guidance.phase")),
     ]
     w, h, cols = 420, 170, 2
     n_rows = (len(series) + 1) // cols
-    width, height = cols * (w + 110), n_rows * (h + 70) + 40
+    width, height = cols * (w + 110) + 10, n_rows * (h + 70) + 40
     parts = [f'<svg xmlns="http://www.w3.org/2000/svg" width="{width}" height="{height}" font-family="sans-serif">',
              f'<rect width="{width}" height="{height}" fill="white"/>',
              f'<text x="{width / 2}" y="22" text-anchor="middle" font-size="15">The climb in air: 0 to {t_end:.0f} s</text>']
     for i, (label, ys) in enumerate(series):
-        x0 = 70 + (i % cols) * (w + 110)
+        x0 = 80 + (i % cols) * (w + 110)  # room for the phase names
         y0 = 50 + (i // cols) * (h + 70)
         seg = ys[: end + 1]
-        phase = "phase" in label
+        names = PHASE_NAMES.get(label)
         out, sx, sy = panel(x0, y0, w, h, (0, t_end), (min(seg), max(seg)), "time (s)", "", label,
-                            ystep=1 if phase else None)
+                            ystep=1 if names else None, ynames=names)
         parts += [o for o in out if "rotate" not in o]
         parts.append(polyline(list(zip(t[: end + 1], seg)), sx, sy, "#c33", 1.4))
     parts.append("</svg>")

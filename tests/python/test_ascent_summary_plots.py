@@ -48,3 +48,25 @@ def test_panel_labels_are_the_ticks():
     assert labels == ["0", "2", "4", "6", "8", "10", "12",
                       "350", "400", "450", "500", "550", "600"]
     assert sx(12) == 100 and sy(600) == 0
+
+
+def test_a_panel_of_states_names_its_ticks():
+    out, _, _ = summary.panel(0, 0, 100, 100, (0, 250), (0, 3), "time (s)", "", "engine phase",
+                              ystep=1, ynames=summary.PHASE_NAMES["engine phase"])
+    labels = [o.split(">")[1].split("<")[0] for o in out if 'text-anchor="end"' in o]
+    assert labels == ["ejector", "ram", "scram", "rocket"]
+    # Ticks beyond the names keep their numbers.
+    out, _, _ = summary.panel(0, 0, 100, 100, (0, 1), (0, 5), "t", "", "p", ystep=1,
+                              ynames=["a", "b"])
+    labels = [o.split(">")[1].split("<")[0] for o in out if 'text-anchor="end"' in o]
+    assert labels == ["a", "b", "2", "3", "4", "5"]
+
+
+def test_the_guidance_phase_names_follow_the_guidance_phases():
+    # src/guidance/io.rs numbers its phases in doc comments `/// N: ...`, one per variant.
+    io = (Path(__file__).resolve().parents[2] / "src" / "guidance" / "io.rs").read_text()
+    enum = io.split("pub enum Phase {", 1)[1].split("}", 1)[0]
+    numbered = [ln.strip() for ln in enum.splitlines() if ln.strip().startswith("/// ")
+                and ln.strip()[4:5].isdigit()]
+    assert len(numbered) == len(summary.PHASE_NAMES["guidance phase"])
+    assert [int(ln[4:].split(":")[0]) for ln in numbered] == list(range(len(numbered)))
