@@ -47,12 +47,16 @@ fn energy_bound_isp_s(mach: f64, t_k: f64) -> f64 {
 
 /// Along q = 50 kPa the ARCC's Isp on all propellant lies between the same rockets' alone
 /// (its lower bound, where the air adds thrust) and the ideal H2/air ramjet's fuel Isp (its
-/// upper bound) from M 1.5 to 10, and below the energy bound from M 10 to 12 (where the
-/// ramjet's stagnation state leaves the species data). Below M 1.5 it falls under the
-/// rockets' by up to 4 % (examples/engine_map/README.md): below M 1.2 the ram drag of the
-/// captured air outweighs what it adds (augmentation 0.978 at worst), and up to M 1.5 the
-/// coolant's and the duct fuel's hydrogen, counted in the propellant, outweigh the
-/// augmentation of 1.03-1.06. Printed here, not asserted.
+/// upper bound) from M 1.3 (the ram) to 10, and below the energy bound from M 10 to 12 (where
+/// the ramjet's stagnation state leaves the species data).
+///
+/// In the ejector, below M 1.3, it is under the rockets' alone: 2.7 % at sea-level static,
+/// where the augmentation is 1.005 but the coolant's hydrogen counts in the propellant, and
+/// 6.3 % at worst at M 0.8, where the ram drag of the captured air outweighs what it adds
+/// (augmentation 0.978), as measured on 2026-12-15. That band is asserted too: at least 0.93
+/// of the rockets' alone, 0.7 % below the measured worst, so that a loss of a few percent more
+/// fails here. Above it, below the ramjet's bound, where that exists (a stagnation
+/// temperature of at least 300 K, the species data's floor: from M 0.5 at sea level).
 #[test]
 fn val_isp_between_the_rockets_and_the_ideal_ramjet() {
     let engine = ArccEngine::new(ArccParams::DEFAULT).unwrap();
@@ -83,7 +87,16 @@ fn val_isp_between_the_rockets_and_the_ideal_ramjet() {
                 o.operating_phase, o.specific_impulse_s
             );
         }
-        if (1.5..=12.0).contains(&mach) {
+        if mach < 1.3 {
+            let ratio = o.specific_impulse_s / isp_rockets;
+            assert!(ratio > 0.93, "M {mach}: Isp {ratio} of the rockets' alone");
+            let t0 = atm.temperature_k * (1.0 + 0.2 * mach * mach);
+            if t0 >= 300.0 {
+                let bound = ideal_ramjet_isp_s(mach, atm.pressure_pa, atm.temperature_k);
+                assert!(o.specific_impulse_s < bound, "M {mach}: {bound}");
+            }
+        }
+        if (1.3..=12.0).contains(&mach) {
             let bound = if mach <= 10.0 {
                 ideal_ramjet_isp_s(mach, atm.pressure_pa, atm.temperature_k)
             } else {
