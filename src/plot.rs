@@ -105,7 +105,10 @@ fn emptiest_corner(lines: &[(String, Vec<(f64, f64)>)], x: (f64, f64), y: (f64, 
             .count()
     };
     // min_by_key keeps the first of equal counts.
-    corners.iter().min_by_key(|c| count(c)).map_or(Corner::UpperRight, |c| c.0)
+    corners
+        .iter()
+        .min_by_key(|c| count(c))
+        .map_or(Corner::UpperRight, |c| c.0)
 }
 
 /// The points of a line that are drawn: at most about [`MAX_POINTS`], evenly thinned, the
@@ -220,24 +223,50 @@ mod tests {
         let x = |k: usize| k as f64 / 100.0;
         // Rising from lower left to upper right: both other corners are empty, upper left first.
         let rising = line((0..=100).map(|k| (x(k), x(k))).collect());
-        assert_eq!(emptiest_corner(&rising, (0.0, 1.0), (0.0, 1.0)), Corner::UpperLeft);
+        assert_eq!(
+            emptiest_corner(&rising, (0.0, 1.0), (0.0, 1.0)),
+            Corner::UpperLeft
+        );
         // Along the top: a lower corner, the right one first.
         let top = line((0..=100).map(|k| (x(k), 0.95)).collect());
-        assert_eq!(emptiest_corner(&top, (0.0, 1.0), (0.0, 1.0)), Corner::LowerRight);
+        assert_eq!(
+            emptiest_corner(&top, (0.0, 1.0), (0.0, 1.0)),
+            Corner::LowerRight
+        );
         // A peak in the middle and low at both ends (the engine map's thrust): an upper one.
-        let peak = line((0..=100).map(|k| (x(k), 0.1 + 0.8 * (1.0 - (2.0 * x(k) - 1.0).abs()))).collect());
-        assert_eq!(emptiest_corner(&peak, (0.0, 1.0), (0.0, 1.0)), Corner::UpperRight);
+        let peak = line(
+            (0..=100)
+                .map(|k| (x(k), 0.1 + 0.8 * (1.0 - (2.0 * x(k) - 1.0).abs())))
+                .collect(),
+        );
+        assert_eq!(
+            emptiest_corner(&peak, (0.0, 1.0), (0.0, 1.0)),
+            Corner::UpperRight
+        );
         // Everywhere low, then high at the right only: upper left.
-        let late = line((0..=100).map(|k| (x(k), if k > 80 { 0.9 } else { 0.1 })).collect());
-        assert_eq!(emptiest_corner(&late, (0.0, 1.0), (0.0, 1.0)), Corner::UpperLeft);
+        let late = line(
+            (0..=100)
+                .map(|k| (x(k), if k > 80 { 0.9 } else { 0.1 }))
+                .collect(),
+        );
+        assert_eq!(
+            emptiest_corner(&late, (0.0, 1.0), (0.0, 1.0)),
+            Corner::UpperLeft
+        );
     }
 
     #[test]
     fn whole_numbers_get_a_label_each_and_others_the_default() {
         let phases = line(vec![(0.0, 0.0), (1.0, 1.0), (2.0, 3.0)]);
         assert_eq!(whole_number_labels(&phases), Some(4));
-        assert_eq!(whole_number_labels(&line(vec![(0.0, 0.5), (1.0, 2.0)])), None);
-        assert_eq!(whole_number_labels(&line(vec![(0.0, 0.0), (1.0, 40.0)])), None);
+        assert_eq!(
+            whole_number_labels(&line(vec![(0.0, 0.5), (1.0, 2.0)])),
+            None
+        );
+        assert_eq!(
+            whole_number_labels(&line(vec![(0.0, 0.0), (1.0, 40.0)])),
+            None
+        );
         assert_eq!(whole_number_labels(&line(vec![(0.0, f64::NAN)])), None);
         assert_eq!(whole_number_labels(&line(vec![])), None);
     }
