@@ -91,7 +91,8 @@ fn text(h: f64, x: &ArccInputs, o: &ArccOutputs) -> String {
          Isp             {:>14.2} s      (all propellant {:.3} kg/s: LOX {:.3}, LH2 {:.3})\n\
          air flow        {:>14.3} kg/s   specific thrust {:.1} N.s/kg\n\
          augmentation    {:>14.4}        (over the rockets alone at this p)\n\
-         efficiencies    eta_p {:.4}  eta_th {:.4}  eta_j {:.4}\n\n\
+         efficiencies    eta_p {:.4}  eta_th {:.4}  eta_j {:.4}  (eqs. 2.4.1.49-52 on the air: \
+         Vj = F/mdot_air + V0 carries the rockets' flow too, so eta_th may exceed 1)\n\n\
          {:<9} {:>12} {:>9} {:>8} {:>9} {:>10} {:>9}  major species\n",
         x.mach,
         x.ambient_pressure_pa,
