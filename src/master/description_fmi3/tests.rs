@@ -98,40 +98,26 @@ fn fmi3_output_without_dependencies_depends_on_every_input() {
 
 #[test]
 fn fmi3_errors_name_the_file_and_the_reason() {
-    let e = parse(
-        &XML.replace(r#"instantiationToken="{tok}""#, ""),
-        Path::new("g.xml"),
-    )
-    .unwrap_err();
-    assert!(
-        e.to_string()
-            .contains("g.xml: malformed XML: no instantiationToken attribute"),
-        "{e}"
-    );
-    let e = parse(
-        &XML.replace(r#"valueReference="4""#, r#"valueReference="-4""#),
-        Path::new("g.xml"),
-    )
-    .unwrap_err();
-    assert!(
-        e.to_string()
-            .contains("variable `n`: valueReference `-4` is not an unsigned integer"),
-        "{e}"
-    );
-    let e = parse(
-        &XML.replace("fmiVersion=\"3.0\"", "fmiVersion=\"4.0\""),
-        Path::new("g.xml"),
-    )
-    .unwrap_err();
-    assert!(
-        e.to_string()
-            .contains("fmiVersion 4.0: only FMI 2.0 and FMI 3.0"),
-        "{e}"
-    );
-    let e = parse(
-        &XML.replace("<CoSimulation", "<ModelExchange"),
-        Path::new("g.xml"),
-    )
-    .unwrap_err();
-    assert!(e.to_string().contains("not a co-simulation FMU"), "{e}");
+    let cases = [
+        (
+            r#"instantiationToken="{tok}""#,
+            "",
+            "g.xml: malformed XML: no instantiationToken attribute",
+        ),
+        (
+            r#"valueReference="4""#,
+            r#"valueReference="-4""#,
+            "variable `n`: valueReference `-4` is not an unsigned integer",
+        ),
+        (
+            "fmiVersion=\"3.0\"",
+            "fmiVersion=\"4.0\"",
+            "fmiVersion 4.0: only FMI 2.0 and FMI 3.0",
+        ),
+        ("<CoSimulation", "<ModelExchange", "not a co-simulation FMU"),
+    ];
+    for (from, to, reason) in cases {
+        let e = parse(&XML.replace(from, to), Path::new("g.xml")).unwrap_err();
+        assert!(e.to_string().contains(reason), "{e}");
+    }
 }
