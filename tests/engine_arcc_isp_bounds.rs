@@ -74,37 +74,34 @@ fn val_isp_between_the_rockets_and_the_ideal_ramjet() {
         let rockets = o.thrust_axial_n / o.thrust_augmentation;
         let rocket_flow = o.lox_flow_kg_s * (1.0 + 1.0 / 6.0);
         let isp_rockets = rockets / (rocket_flow * arcc::constants::G0_M_S2);
+        // The upper bound, where it exists: none without flight speed, nor where the
+        // ramjet's stagnation temperature is below the species data's 300 K.
+        let t0 = atm.temperature_k * (1.0 + 0.2 * mach * mach);
+        let bound = if mach == 0.0 || t0 < 300.0 {
+            None
+        } else if mach <= 10.0 {
+            Some(ideal_ramjet_isp_s(mach, atm.pressure_pa, atm.temperature_k))
+        } else {
+            Some(energy_bound_isp_s(mach, atm.temperature_k))
+        };
         if i % 10 == 0 {
-            let bound = if mach == 0.0 {
-                f64::NAN // no fuel Isp bound without flight speed
-            } else if mach <= 10.0 {
-                ideal_ramjet_isp_s(mach, atm.pressure_pa, atm.temperature_k)
-            } else {
-                energy_bound_isp_s(mach, atm.temperature_k)
-            };
             eprintln!(
-                "M {mach:4.1} {:?}: Isp {:.1} s, rockets alone {isp_rockets:.1} s, bound {bound:.0} s (ideal ramjet to M 10, energy above)",
-                o.operating_phase, o.specific_impulse_s
+                "M {mach:4.1} {:?}: Isp {:.1} s, rockets alone {isp_rockets:.1} s, bound {:.0} s (ideal ramjet to M 10, energy above)",
+                o.operating_phase,
+                o.specific_impulse_s,
+                bound.unwrap_or(f64::NAN)
             );
+        }
+        if let Some(bound) = bound {
+            assert!(o.specific_impulse_s < bound, "M {mach}: {bound}");
         }
         if mach < 1.3 {
             let ratio = o.specific_impulse_s / isp_rockets;
             assert!(ratio > 0.93, "M {mach}: Isp {ratio} of the rockets' alone");
-            let t0 = atm.temperature_k * (1.0 + 0.2 * mach * mach);
-            if t0 >= 300.0 {
-                let bound = ideal_ramjet_isp_s(mach, atm.pressure_pa, atm.temperature_k);
-                assert!(o.specific_impulse_s < bound, "M {mach}: {bound}");
-            }
-        }
-        if (1.3..=12.0).contains(&mach) {
-            let bound = if mach <= 10.0 {
-                ideal_ramjet_isp_s(mach, atm.pressure_pa, atm.temperature_k)
-            } else {
-                energy_bound_isp_s(mach, atm.temperature_k)
-            };
+        } else {
             assert!(
-                o.specific_impulse_s > isp_rockets && o.specific_impulse_s < bound,
-                "M {mach}: Isp {} not within ({isp_rockets}, {bound})",
+                bound.is_some() && o.specific_impulse_s > isp_rockets,
+                "M {mach}: Isp {} not within ({isp_rockets}, {bound:?})",
                 o.specific_impulse_s
             );
         }
