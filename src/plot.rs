@@ -121,9 +121,8 @@ fn thinned(points: &[(f64, f64)]) -> impl Iterator<Item = (f64, f64)> + '_ {
 /// For a panel whose values are all whole numbers over a span of at most 12 (a phase, a
 /// count), the number of y labels that puts one on each of them; `None` otherwise.
 fn whole_number_labels(lines: &[(String, Vec<(f64, f64)>)]) -> Option<usize> {
-    let mut values = lines.iter().flat_map(|(_, p)| p.iter().map(|q| q.1));
     let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
-    for v in values.by_ref() {
+    for v in lines.iter().flat_map(|(_, p)| p.iter().map(|q| q.1)) {
         if !v.is_finite() || v.fract() != 0.0 {
             return None;
         }
